@@ -1,0 +1,35 @@
+#pragma once
+/// \file
+/// Fixed-size Eigen types used throughout uuvtrack.
+///
+/// Conventions (stated once for the whole library):
+///  - inertial frame n: North-East-Down (NED), z positive down;
+///  - body frame b: x forward, y starboard, z down, origin CO;
+///  - attitude: ZYX Euler angles (phi roll, theta pitch, psi yaw) in rad;
+///  - eta = [x y z phi theta psi]^T (position in n, Euler angles);
+///  - nu  = [u v w p q r]^T (body linear [m/s] and angular [rad/s] velocities);
+///  - tau = [X Y Z K M N]^T generalised force in b ([N], [N m]);
+///  - SI units everywhere; symbols follow Fossen (2011).
+#include <Eigen/Core>
+
+namespace uuvtrack {
+
+template <class Scalar>
+using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
+template <class Scalar>
+using Vector6 = Eigen::Matrix<Scalar, 6, 1>;
+template <class Scalar>
+using Vector12 = Eigen::Matrix<Scalar, 12, 1>;
+template <class Scalar>
+using Matrix3 = Eigen::Matrix<Scalar, 3, 3>;
+template <class Scalar>
+using Matrix6 = Eigen::Matrix<Scalar, 6, 6>;
+
+/// Index of each component of eta and nu (and tau), for readable code.
+enum Dof : int { kX = 0, kY = 1, kZ = 2, kPhi = 3, kTheta = 4, kPsi = 5 };
+enum BodyDof : int { kU = 0, kV = 1, kW = 2, kP = 3, kQ = 4, kR = 5 };
+
+/// Number of degrees of freedom.
+inline constexpr int kDof = 6;
+
+}  // namespace uuvtrack

@@ -1,0 +1,9 @@
+#pragma once
+/// \file
+/// Umbrella header: the whole uuvtrack firmware library.
+#include "uuvtrack/core/math.hpp"
+#include "uuvtrack/core/types.hpp"
+#include "uuvtrack/core/validation.hpp"
+#include "uuvtrack/dynamics/model.hpp"
+#include "uuvtrack/dynamics/vehicle_params.hpp"
+#include "uuvtrack/kinematics/euler_zyx.hpp"

@@ -1,0 +1,1 @@
+# simulator sources land here

@@ -1,0 +1,32 @@
+find_package(Catch2 2.13 REQUIRED)
+include(Catch)
+
+# One Catch2 main shared by every test executable.
+add_library(uuvtrack_catch_main STATIC catch_main.cpp)
+target_link_libraries(uuvtrack_catch_main PUBLIC Catch2::Catch2)
+
+# Path of the shared reference data (../shared/reference next to the checkout).
+set(UUVTRACK_REFERENCE_DIR "${PROJECT_SOURCE_DIR}/../shared/reference" CACHE PATH
+    "Directory holding fossen_vectors.json")
+
+# uuvtrack_add_test(NAME name SOURCES ... LABELS ... [LIBS ...])
+function(uuvtrack_add_test)
+  cmake_parse_arguments(T "" "NAME" "SOURCES;LABELS;LIBS" ${ARGN})
+  add_executable(${T_NAME} ${T_SOURCES})
+  target_link_libraries(${T_NAME} PRIVATE uuvtrack::uuvtrack uuvtrack_catch_main uuvtrack_warnings ${T_LIBS})
+  target_compile_definitions(${T_NAME} PRIVATE
+    UUVTRACK_REFERENCE_DIR="${UUVTRACK_REFERENCE_DIR}"
+    UUVTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  catch_discover_tests(${T_NAME} PROPERTIES LABELS "${T_LABELS}")
+endfunction()
+
+add_subdirectory(model)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/control/CMakeLists.txt)
+  add_subdirectory(control)
+endif()
+if(UUVTRACK_BUILD_SIM AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sim/CMakeLists.txt)
+  add_subdirectory(sim)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/install/CMakeLists.txt)
+  add_subdirectory(install)
+endif()
