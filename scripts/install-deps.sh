@@ -1,7 +1,21 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages uuvtrack needs. Idempotent: apt-get update once,
 # then apt-get install -y of the list below. Nothing is fetched from anywhere else.
+#
+#   scripts/install-deps.sh             the default list (library, simulator, tests, plots)
+#   scripts/install-deps.sh --firmware  also the Cortex-M cross toolchain and QEMU used by
+#                                       scripts/firmware-ci.sh (about 900 MB installed; not
+#                                       installed by default, so the main lane stays lean)
 set -euo pipefail
+
+firmware=0
+for arg in "$@"; do
+  case "$arg" in
+    --firmware) firmware=1 ;;
+    -h|--help) sed -n '2,8p' "$0"; exit 0 ;;
+    *) echo "install-deps: unknown option '$arg'" >&2; exit 2 ;;
+  esac
+done
 
 packages=(
   build-essential cmake
@@ -13,6 +27,19 @@ packages=(
   libcli11-dev           # simulator: command line
   python3 python3-matplotlib  # plots and the README results table
 )
+
+# The firmware lane (examples/firmware/, scripts/firmware-ci.sh). Deliberately NOT the
+# 1.5 GB libstdc++-arm-none-eabi-newlib: the firmware needs only the libstdc++ headers
+# (no exceptions, no RTTI, no library calls into libstdc++).
+firmware_packages=(
+  gcc-arm-none-eabi            # arm-none-eabi-gcc/g++ 12.2 and binutils
+  libnewlib-arm-none-eabi      # newlib C library, nano and rdimon (semihosting) specs
+  libstdc++-arm-none-eabi-dev  # libstdc++ headers (<array>, <cmath>, <cstdint>) for Eigen
+  qemu-system-arm              # qemu-system-arm -M mps2-an386 (Cortex-M4F) for the run
+)
+if [ "$firmware" -eq 1 ]; then
+  packages+=("${firmware_packages[@]}")
+fi
 
 if [ "$(id -u)" -ne 0 ]; then
   sudo=sudo

@@ -15,7 +15,7 @@ TEMPLATE_TEST_CASE("sat() is the identity inside the boundary layer and +-1 outs
   CHECK(sat(S(-7)) == S(-1));
 }
 
-TEMPLATE_TEST_CASE("wrapToPi() maps to [-pi, pi)", "[core]", float, double) {
+TEMPLATE_TEST_CASE("wrapToPi() maps every angle into -pi <= a < pi", "[core]", float, double) {
   using S = TestType;
   const S pi = S(3.14159265358979323846);
   const S tol = std::is_same<S, float>::value ? S(1e-5) : S(1e-12);

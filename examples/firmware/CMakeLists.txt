@@ -1,0 +1,94 @@
+# uuvtrack firmware example: a bare-metal consumer of the header-only library.
+#
+#   Cortex-M4F (QEMU mps2-an386):
+#     cmake -S examples/firmware -B build/fw-m4 -DCMAKE_TOOLCHAIN_FILE=cmake/arm-none-eabi.cmake
+#   host (g++, same sources, for the trace comparison):
+#     cmake -S examples/firmware -B build/fw-host
+#
+# Targets: uuvtrack_fw (EDLISMC on scenario 1, C++ API) and uuvtrack_fw_c (the C facade
+# exercised from C). scripts/firmware-ci.sh builds both, checks symbols, sizes, runs them
+# under QEMU and on the host, and holds the budgets of docs/firmware.md.
+cmake_minimum_required(VERSION 3.25)
+project(uuvtrack_firmware LANGUAGES C CXX)
+
+# Negative tests of scripts/firmware-ci.sh; every value but "none" must make the build or
+# the symbol check fail:
+#   heap         an Eigen::VectorXf on the step path (the link fails: no heap, no `end`)
+#   heap-linked  the same, linked against a fake heap (`end` = end of .bss): the symbol
+#                check must then find malloc/_sbrk
+#   double       double arithmetic on the step path: the symbol check must find __aeabi_d*
+set(UUVTRACK_FW_NEGATIVE "none" CACHE STRING "Negative test: none | heap | heap-linked | double")
+set_property(CACHE UUVTRACK_FW_NEGATIVE PROPERTY STRINGS none heap heap-linked double)
+if(NOT UUVTRACK_FW_NEGATIVE MATCHES "^(none|heap|heap-linked|double)$")
+  message(FATAL_ERROR "UUVTRACK_FW_NEGATIVE must be none, heap, heap-linked or double")
+endif()
+set(UUVTRACK_FW_STACK_USAGE 1024 CACHE STRING
+    "Per-function stack budget for -Wstack-usage on the M4 [bytes]")
+set(UUVTRACK_FW_FP_CONTRACT "off" CACHE STRING
+    "-ffp-contract= for every TU (off: no fused multiply-add, so host and M4 round alike)")
+
+# The library exactly as any consumer sees it: the INTERFACE target uuvtrack::uuvtrack of
+# the top-level project, without the simulator and the tests (host-only).
+set(UUVTRACK_BUILD_SIM OFF)
+set(UUVTRACK_BUILD_TESTS OFF)
+set(UUVTRACK_BUILD_BENCH OFF)
+add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../.. uuvtrack EXCLUDE_FROM_ALL)
+
+if(CMAKE_CROSSCOMPILING)
+  set(UUVTRACK_FW_TARGET m4)
+else()
+  set(UUVTRACK_FW_TARGET host)
+endif()
+message(STATUS "uuvtrack firmware example: target ${UUVTRACK_FW_TARGET}")
+
+# ---------------------------------------------------------------- flags of every TU
+add_library(fw_options INTERFACE)
+target_compile_features(fw_options INTERFACE cxx_std_17 c_std_11)
+target_compile_options(fw_options INTERFACE
+  -O2 -g
+  -ffunction-sections -fdata-sections
+  -fno-math-errno                     # sqrtf -> vsqrt.f32, no errno side effects
+  -ffp-contract=${UUVTRACK_FW_FP_CONTRACT}
+  -Wall -Wextra -Wpedantic -Wconversion -Wdouble-promotion -Werror
+  $<$<COMPILE_LANGUAGE:CXX>:-fno-exceptions -fno-rtti -fno-threadsafe-statics -Wshadow>)
+# Eigen on a Cortex-M4: no SIMD unit Eigen could use (no NEON), so vectorisation is off and,
+# with it, the 16-byte static alignment of fixed-size objects (EIGEN_MAX_STATIC_ALIGN_BYTES=0
+# is Eigen 3.4's spelling of the old EIGEN_DONT_ALIGN_STATICALLY). The host build uses the
+# same configuration so that both evaluate the same expressions in the same order.
+# EIGEN_NO_MALLOC: Eigen asserts on any heap allocation. It only bites where asserts are on
+# (the host build); the M4 build has EIGEN_NO_DEBUG and relies on the link-time symbol check.
+target_compile_definitions(fw_options INTERFACE
+  EIGEN_DONT_VECTORIZE EIGEN_MAX_STATIC_ALIGN_BYTES=0 EIGEN_NO_MALLOC
+  $<$<IN_LIST:${UUVTRACK_FW_NEGATIVE},heap;heap-linked>:UUVTRACK_FW_NEGATIVE_HEAP>
+  $<$<STREQUAL:${UUVTRACK_FW_NEGATIVE},double>:UUVTRACK_FW_NEGATIVE_DOUBLE>)
+target_include_directories(fw_options INTERFACE src)
+target_link_libraries(fw_options INTERFACE uuvtrack::uuvtrack)
+
+if(UUVTRACK_FW_TARGET STREQUAL "m4")
+  target_compile_definitions(fw_options INTERFACE EIGEN_NO_DEBUG)
+  # -fstack-usage writes a .su file of frame sizes next to every object (reported by the CI).
+  target_compile_options(fw_options INTERFACE -Wstack-usage=${UUVTRACK_FW_STACK_USAGE} -fstack-usage)
+  set(UUVTRACK_FW_LINKER_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/m4/mps2_an386.ld)
+  add_library(fw_platform OBJECT m4/startup.c m4/platform_m4.cpp)
+  target_link_options(fw_options INTERFACE
+    -T${UUVTRACK_FW_LINKER_SCRIPT}
+    LINKER:--print-memory-usage
+    $<$<STREQUAL:${UUVTRACK_FW_NEGATIVE},heap-linked>:LINKER:--defsym=end=__bss_end>)
+else()
+  add_library(fw_platform OBJECT host/platform_host.cpp)
+endif()
+target_link_libraries(fw_platform PRIVATE fw_options)
+
+function(uuvtrack_fw_executable name)
+  add_executable(${name} ${ARGN} $<TARGET_OBJECTS:fw_platform>)
+  # m: sinf, cosf, ... (newlib's single-precision libm on the M4, glibc's on the host)
+  target_link_libraries(${name} PRIVATE fw_options m)
+  if(UUVTRACK_FW_TARGET STREQUAL "m4")
+    set_target_properties(${name} PROPERTIES SUFFIX ".elf" LINK_DEPENDS ${UUVTRACK_FW_LINKER_SCRIPT})
+    target_link_options(${name} PRIVATE LINKER:-Map=$<TARGET_FILE_DIR:${name}>/${name}.map)
+  endif()
+endfunction()
+
+uuvtrack_fw_executable(uuvtrack_fw src/main.cpp)
+uuvtrack_fw_executable(uuvtrack_fw_c c_api/c_demo.c c_api/uuvtrack_c.cpp)
+target_include_directories(uuvtrack_fw_c PRIVATE c_api)

@@ -1,0 +1,83 @@
+// The C facade of uuvtrack_c.h: one uuvtrack::Controller<float> in static storage.
+#include "uuvtrack_c.h"
+
+#include <cstddef>
+
+#include "static_instance.hpp"
+#include "uuvtrack/control/controller.hpp"
+
+namespace {
+
+using Vec6 = uuvtrack::Vector6<float>;
+
+fw::StaticInstance<uuvtrack::Controllerf> g_controller;
+const char* g_error_field;  // .bss: nullptr
+
+Vec6 toVec6(const float x[UUVTRACK_C_DOF]) { return Eigen::Map<const Vec6>(x); }
+
+void copy6(const Vec6& v, float out[UUVTRACK_C_DOF]) {
+  for (int i = 0; i < UUVTRACK_C_DOF; ++i) out[i] = v(i);
+}
+
+}  // namespace
+
+extern "C" {
+
+int uuvtrack_init(uuvtrack_kind kind) {
+  if (static_cast<unsigned>(kind) > 3u) return UUVTRACK_ERR_ARGUMENT;
+  const uuvtrack::ControllerParams<float> params = uuvtrack::defaultControllerParams<float>(
+      static_cast<uuvtrack::ControllerKind>(kind));
+  const uuvtrack::ValidationResult valid = uuvtrack::validate(params);
+  if (!valid.ok) {
+    g_error_field = valid.field;
+    return UUVTRACK_ERR_PARAMETERS;
+  }
+  g_error_field = nullptr;
+  g_controller.emplace(params);
+  return UUVTRACK_OK;
+}
+
+int uuvtrack_reset(void) {
+  if (!g_controller.constructed()) return UUVTRACK_ERR_NOT_INITIALISED;
+  g_controller.get().reset();
+  return UUVTRACK_OK;
+}
+
+int uuvtrack_step(float t, const float eta[UUVTRACK_C_DOF], const float nu[UUVTRACK_C_DOF],
+                  const uuvtrack_reference* ref, float tau_out[UUVTRACK_C_DOF]) {
+  if (!g_controller.constructed()) return UUVTRACK_ERR_NOT_INITIALISED;
+  if (eta == nullptr || nu == nullptr || ref == nullptr) return UUVTRACK_ERR_ARGUMENT;
+  uuvtrack::Reference<float> r;
+  r.eta_d = toVec6(ref->eta_d);
+  r.eta_d_dot = toVec6(ref->eta_d_dot);
+  r.eta_d_ddot = toVec6(ref->eta_d_ddot);
+  uuvtrack::Controllerf& c = g_controller.get();
+  const Vec6& tau = c.update(t, toVec6(eta), toVec6(nu), r);
+  if (tau_out != nullptr) copy6(tau, tau_out);
+  return c.status().input_rejected ? UUVTRACK_REJECTED : UUVTRACK_OK;
+}
+
+int uuvtrack_get_status(uuvtrack_status* out) {
+  if (!g_controller.constructed()) return UUVTRACK_ERR_NOT_INITIALISED;
+  if (out == nullptr) return UUVTRACK_ERR_ARGUMENT;
+  const uuvtrack::Controllerf& c = g_controller.get();
+  const uuvtrack::ControllerStatus<float>& s = c.status();
+  copy6(s.tau_computed, out->tau_computed);
+  copy6(s.tau_sent, out->tau_sent);
+  copy6(s.nu_d, out->nu_d);
+  copy6(s.s_location, out->s_location);
+  copy6(s.s_speed, out->s_speed);
+  for (std::size_t i = 0; i < UUVTRACK_C_DOF; ++i) {
+    out->event_count[i] = c.triggerStatus().count[i];
+    out->triggered[i] = s.triggered[i] ? 1u : 0u;
+    out->saturated[i] = s.saturated[i] ? 1u : 0u;
+  }
+  out->near_gimbal_lock = s.attitude == uuvtrack::AttitudeStatus::kNearGimbalLock ? 1u : 0u;
+  out->input_rejected = s.input_rejected ? 1u : 0u;
+  out->rejected_samples = s.rejected_samples;
+  return UUVTRACK_OK;
+}
+
+const char* uuvtrack_last_error(void) { return g_error_field != nullptr ? g_error_field : ""; }
+
+}  // extern "C"

@@ -1,0 +1,170 @@
+#pragma once
+/// \file
+/// Analytic reference trajectories: eta_d(t) with its first and second time derivatives.
+///
+/// Each trajectory is a plain parameter aggregate with `evaluate(t) -> Reference`; the
+/// tagged `Trajectory` holds one of them (no heap, no virtual) so a scenario can choose the
+/// type at run time. Units: [m] and [rad] for eta_d, [s] for t. NED frame, z down.
+#include <cmath>
+
+#include "uuvtrack/core/types.hpp"
+#include "uuvtrack/guidance/reference.hpp"
+
+namespace uuvtrack {
+
+/// A constant pose: eta_d = pose, eta_d_dot = eta_d_ddot = 0.
+template <class Scalar_>
+struct SetpointParams {
+  using Scalar = Scalar_;
+  Vector6<Scalar> pose = Vector6<Scalar>::Zero();  ///< [m, rad]
+
+  Reference<Scalar> evaluate(Scalar /*t*/) const {
+    Reference<Scalar> ref;
+    ref.eta_d = pose;
+    return ref;
+  }
+};
+
+/// Every component of eta moving at a constant rate: eta_d = start + rate t.
+/// (A straight path at constant speed with constant attitude when the angle rates are 0.)
+template <class Scalar_>
+struct StraightLineParams {
+  using Scalar = Scalar_;
+  Vector6<Scalar> start = Vector6<Scalar>::Zero();  ///< eta_d(0) [m, rad]
+  Vector6<Scalar> rate = Vector6<Scalar>::Zero();   ///< eta_d_dot [m/s, rad/s]
+
+  Reference<Scalar> evaluate(Scalar t) const {
+    Reference<Scalar> ref;
+    ref.eta_d = start + rate * t;
+    ref.eta_d_dot = rate;
+    return ref;
+  }
+};
+
+/// Helix around a vertical axis, scenario 1 of Sec. 5.2.1 of Ju et al. 2025:
+///   x_d = x_c + R sin(omega t + phase),  y_d = y_c + R cos(omega t + phase),
+///   z_d = z0 + climb_rate t,  phi_d = phi,  theta_d = theta,  psi_d = psi0 + psi_rate t.
+/// Paper values: R = 10 m, omega = 0.025 pi rad/s, z0 = 1 m, climb_rate = 0.25 m/s,
+/// theta = atan(1/pi), psi_rate = 0.025 pi rad/s (the printed signs; the path-consistent
+/// attitude is theta = -atan(1/pi), psi_rate = -0.025 pi, docs/simulator.md).
+template <class Scalar_>
+struct HelixParams {
+  using Scalar = Scalar_;
+  Scalar radius = Scalar(10);                  ///< R [m]
+  Scalar omega = Scalar(0.07853981633974483);  ///< angular rate around the axis [rad/s]
+  Scalar phase = Scalar(0);                    ///< [rad]
+  Scalar x_c = Scalar(0);                      ///< axis position north [m]
+  Scalar y_c = Scalar(0);                      ///< axis position east [m]
+  Scalar z0 = Scalar(1);                       ///< depth at t = 0 [m]
+  Scalar climb_rate = Scalar(0.25);            ///< dz_d/dt (positive = deeper) [m/s]
+  Scalar phi = Scalar(0);                      ///< constant roll [rad]
+  Scalar theta = Scalar(0.30816907111598496);  ///< constant pitch [rad]
+  Scalar psi0 = Scalar(0);                     ///< heading at t = 0 [rad]
+  Scalar psi_rate = Scalar(0.07853981633974483);  ///< heading rate [rad/s]
+
+  Reference<Scalar> evaluate(Scalar t) const {
+    using std::cos;
+    using std::sin;
+    const Scalar a = omega * t + phase;
+    const Scalar s = sin(a), c = cos(a);
+    Reference<Scalar> ref;
+    ref.eta_d << x_c + radius * s, y_c + radius * c, z0 + climb_rate * t, phi, theta,
+        psi0 + psi_rate * t;
+    ref.eta_d_dot << radius * omega * c, -radius * omega * s, climb_rate, Scalar(0), Scalar(0),
+        psi_rate;
+    const Scalar w2 = omega * omega;
+    ref.eta_d_ddot << -radius * w2 * s, -radius * w2 * c, Scalar(0), Scalar(0), Scalar(0),
+        Scalar(0);
+    return ref;
+  }
+};
+
+/// How the planar sine chooses its heading.
+enum class SineHeading : unsigned char {
+  /// psi_d = psi_amplitude cos(omega t): scenario 2 as printed (psi_amplitude = 1 rad).
+  kCosine = 0,
+  /// psi_d = atan(A omega cos(omega t) / speed): the path tangent (variant "S2t").
+  kTangent = 1,
+};
+
+/// Planar sine in the horizontal plane, scenario 2 of Sec. 5.2.2 of Ju et al. 2025:
+///   x_d = x0 + speed t,  y_d = y0 + A sin(omega t),  z_d = z0,  phi_d = theta_d = 0,
+///   psi_d per SineHeading.
+/// Paper values: speed = 0.25 m/s, A = 10 m, omega = 0.025 pi rad/s, z0 = 0, psi_d = cos(omega t).
+template <class Scalar_>
+struct PlanarSineParams {
+  using Scalar = Scalar_;
+  Scalar speed = Scalar(0.25);                 ///< along-x speed [m/s] (> 0 for kTangent)
+  Scalar amplitude = Scalar(10);               ///< A [m]
+  Scalar omega = Scalar(0.07853981633974483);  ///< [rad/s]
+  Scalar x0 = Scalar(0);                       ///< [m]
+  Scalar y0 = Scalar(0);                       ///< [m]
+  Scalar z0 = Scalar(0);                       ///< [m]
+  SineHeading heading = SineHeading::kCosine;
+  Scalar psi_amplitude = Scalar(1);            ///< kCosine only [rad]
+
+  Reference<Scalar> evaluate(Scalar t) const {
+    using std::atan;
+    using std::cos;
+    using std::sin;
+    const Scalar a = omega * t;
+    const Scalar s = sin(a), c = cos(a);
+    const Scalar w2 = omega * omega;
+    Reference<Scalar> ref;
+    ref.eta_d << x0 + speed * t, y0 + amplitude * s, z0, Scalar(0), Scalar(0), Scalar(0);
+    ref.eta_d_dot << speed, amplitude * omega * c, Scalar(0), Scalar(0), Scalar(0), Scalar(0);
+    ref.eta_d_ddot << Scalar(0), -amplitude * w2 * s, Scalar(0), Scalar(0), Scalar(0), Scalar(0);
+    if (heading == SineHeading::kCosine) {
+      ref.eta_d(5) = psi_amplitude * c;
+      ref.eta_d_dot(5) = -psi_amplitude * omega * s;
+      ref.eta_d_ddot(5) = -psi_amplitude * w2 * c;
+    } else {
+      // psi = atan(g), g = k cos(a), k = A omega / speed: the slope dy/dx of the path.
+      const Scalar k = amplitude * omega / speed;
+      const Scalar g = k * c;
+      const Scalar g1 = -k * omega * s;  // dg/dt
+      const Scalar g2 = -k * w2 * c;     // d2g/dt2
+      const Scalar q = Scalar(1) / (Scalar(1) + g * g);
+      ref.eta_d(5) = atan(g);
+      ref.eta_d_dot(5) = g1 * q;
+      ref.eta_d_ddot(5) = g2 * q - Scalar(2) * g * g1 * g1 * q * q;
+    }
+    return ref;
+  }
+};
+
+/// The trajectory types a scenario can choose.
+enum class TrajectoryType : unsigned char {
+  kSetpoint = 0,
+  kStraightLine = 1,
+  kHelix = 2,
+  kPlanarSine = 3,
+};
+
+/// One trajectory chosen at run time: `type` selects which member is used.
+template <class Scalar_>
+struct Trajectory {
+  using Scalar = Scalar_;
+  TrajectoryType type = TrajectoryType::kSetpoint;
+  SetpointParams<Scalar> setpoint;
+  StraightLineParams<Scalar> line;
+  HelixParams<Scalar> helix;
+  PlanarSineParams<Scalar> sine;
+
+  /// eta_d, eta_d_dot, eta_d_ddot at time t [s].
+  Reference<Scalar> evaluate(Scalar t) const {
+    switch (type) {
+      case TrajectoryType::kStraightLine:
+        return line.evaluate(t);
+      case TrajectoryType::kHelix:
+        return helix.evaluate(t);
+      case TrajectoryType::kPlanarSine:
+        return sine.evaluate(t);
+      case TrajectoryType::kSetpoint:
+        break;
+    }
+    return setpoint.evaluate(t);
+  }
+};
+
+}  // namespace uuvtrack

@@ -1,0 +1,45 @@
+# Scenario 1 of Ju et al. 2025, Sec. 5.2.1 (the paper calls it the "planar cosine"; its
+# equations are a helix, NOTES E-6): reference with the signs as printed.
+name: scenario1
+description: "Paper scenario 1: helix x_d = 10 sin(0.025 pi t), y_d = 10 cos(0.025 pi t), z_d = 1 + 0.25 t, theta_d = atan(1/pi), psi_d = 0.025 pi t (printed signs)"
+duration: 100          # [s]
+control_period: 0.1    # [s]: 1000 time-triggered samples
+thrust_limit: 200      # [N, N m] on every channel
+
+initial_state:
+  eta: [10, 5, 10, 0.1, 0, 0.1]   # [m, m, m, rad, rad, rad]
+  nu: [0, 0, 0, 0, 0, 0]          # [m/s, rad/s]
+
+disturbance:   # tau_d,i = amplitude_i sin(omega_i t + phase_i), Sec. 5.1
+  amplitude: [10, 9, 3, 4, 2, 6]           # [N, N m]
+  omega: [0.6, 0.5, 0.4, 0.45, 0.3, 0.1]   # [rad/s]
+  phase: 0                                 # [rad]
+
+trajectory:
+  type: helix
+  radius: 10              # [m]
+  omega: 0.025*pi         # [rad/s]
+  phase: 0
+  x_c: 0
+  y_c: 0
+  z0: 1                   # [m]
+  climb_rate: 0.25        # [m/s], z down: the helix descends
+  phi: 0
+  theta: 0.30816907111598496   # atan(1/pi) [rad], as printed
+  psi0: 0
+  psi_rate: 0.025*pi      # [rad/s], as printed
+
+vehicle:
+  preset: table1
+  reaction_torque: paper_factor   # roll input (1 + KQ/KT) tau_p, eq. (6)
+
+controllers:
+  edlismc: {preset: default}
+  dlismc: {preset: default}
+  pid: {preset: default}
+  dlpid: {preset: default}
+
+solver:
+  method: adams
+  rtol: 1.0e-8
+  atol: 1.0e-9

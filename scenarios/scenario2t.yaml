@@ -1,0 +1,41 @@
+# Variant S2t of scenario 2 (NOTES E-6): the same planar sine, heading along the path.
+# (amplitude atan(pi) = 1.26 rad instead of the printed cos(0.025 pi t)).
+name: scenario2t
+description: "Scenario 2 with the path-tangent heading psi_d = atan(pi cos(0.025 pi t)) (NOTES E-6)"
+duration: 100          # [s]
+control_period: 0.1    # [s]: 1000 time-triggered samples
+thrust_limit: 200      # [N, N m]
+
+initial_state:
+  eta: [10, 5, 10, 0.1, 0, 0.1]
+  nu: [0, 0, 0, 0, 0, 0]
+
+disturbance:
+  amplitude: [10, 9, 3, 4, 2, 6]
+  omega: [0.6, 0.5, 0.4, 0.45, 0.3, 0.1]
+  phase: 0
+
+trajectory:
+  type: planar_sine
+  speed: 0.25            # [m/s] along x
+  amplitude: 10          # [m]
+  omega: 0.025*pi        # [rad/s]
+  x0: 0
+  y0: 0
+  z0: 0
+  heading: tangent       # psi_d = atan(A omega cos(omega t) / speed), the path tangent
+
+vehicle:
+  preset: table1
+  reaction_torque: paper_factor
+
+controllers:
+  edlismc: {preset: default}
+  dlismc: {preset: default}
+  pid: {preset: default}
+  dlpid: {preset: default}
+
+solver:
+  method: adams
+  rtol: 1.0e-8
+  atol: 1.0e-9

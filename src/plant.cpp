@@ -1,0 +1,198 @@
+#include "plant.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <stdexcept>
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
+
+#include "uuvtrack/kinematics/euler_zyx.hpp"
+
+namespace uuvtrack::sim {
+
+namespace {
+
+constexpr sunindextype kStates = 12;
+
+std::string flagName(int flag) {
+  char* name = CVodeGetReturnFlagName(flag);  // malloc'ed by SUNDIALS
+  std::string s = name ? name : ("flag " + std::to_string(flag));
+  std::free(name);
+  return s;
+}
+
+void check(int flag, const char* what) {
+  if (flag < 0) throw std::runtime_error(std::string("CVODE set-up: ") + what + " failed: " + flagName(flag));
+}
+
+template <class T>
+T* checkPtr(T* p, const char* what) {
+  if (!p) throw std::runtime_error(std::string("CVODE set-up: ") + what + " returned NULL");
+  return p;
+}
+
+int cvodeRhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
+  return static_cast<CvodePlant*>(user)->evalRhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+}
+
+struct ContextDeleter {
+  void operator()(SUNContext ctx) const { SUNContext_Free(&ctx); }
+};
+struct VectorDeleter {
+  void operator()(N_Vector v) const { N_VDestroy(v); }
+};
+struct CvodeDeleter {
+  void operator()(void* mem) const { CVodeFree(&mem); }
+};
+struct MatrixDeleter {
+  void operator()(SUNMatrix m) const { SUNMatDestroy(m); }
+};
+struct LinSolDeleter {
+  void operator()(SUNLinearSolver ls) const { SUNLinSolFree(ls); }
+};
+struct NonlinSolDeleter {
+  void operator()(SUNNonlinearSolver nls) const { SUNNonlinSolFree(nls); }
+};
+
+}  // namespace
+
+/// Declared in the order of construction; destroyed in reverse (solver memory before the
+/// objects it references, the context last).
+struct CvodePlant::Sundials {
+  std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextDeleter> ctx;
+  std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorDeleter> y;
+  std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatrixDeleter> A;
+  std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, LinSolDeleter> ls;
+  std::unique_ptr<std::remove_pointer_t<SUNNonlinearSolver>, NonlinSolDeleter> nls;
+  std::unique_ptr<void, CvodeDeleter> mem;
+};
+
+CvodePlant::CvodePlant(const VehicleParams<double>& vehicle, const Disturbance& disturbance,
+                       const SolverOptions& options, double cos_theta_min)
+    : model_(vehicle),
+      disturbance_(disturbance),
+      options_(options),
+      cos_theta_min_(cos_theta_min),
+      tau_max_(vehicle.tau_max),
+      s_(std::make_unique<Sundials>()) {
+  SUNContext ctx = nullptr;
+  check(SUNContext_Create(nullptr, &ctx), "SUNContext_Create");
+  s_->ctx.reset(ctx);
+  s_->y.reset(checkPtr(N_VNew_Serial(kStates, ctx), "N_VNew_Serial"));
+  N_VConst(0.0, s_->y.get());
+  check(N_VEnableFusedOps_Serial(s_->y.get(), SUNTRUE), "N_VEnableFusedOps_Serial");
+  const int lmm = options_.method == SolverMethod::kBdf ? CV_BDF : CV_ADAMS;
+  s_->mem.reset(checkPtr(CVodeCreate(lmm, ctx), "CVodeCreate"));
+  void* mem = s_->mem.get();
+  check(CVodeInit(mem, cvodeRhs, 0.0, s_->y.get()), "CVodeInit");
+  check(CVodeSetUserData(mem, this), "CVodeSetUserData");
+  check(CVodeSStolerances(mem, options_.rtol, options_.atol), "CVodeSStolerances");
+  check(CVodeSetMaxNumSteps(mem, options_.max_steps), "CVodeSetMaxNumSteps");
+  if (options_.method == SolverMethod::kBdf) {
+    s_->A.reset(checkPtr(SUNDenseMatrix(kStates, kStates, ctx), "SUNDenseMatrix"));
+    s_->ls.reset(checkPtr(SUNLinSol_Dense(s_->y.get(), s_->A.get(), ctx), "SUNLinSol_Dense"));
+    check(CVodeSetLinearSolver(mem, s_->ls.get(), s_->A.get()), "CVodeSetLinearSolver");
+  } else {
+    s_->nls.reset(checkPtr(SUNNonlinSol_FixedPoint(s_->y.get(), 0, ctx), "SUNNonlinSol_FixedPoint"));
+    check(CVodeSetNonlinearSolver(mem, s_->nls.get()), "CVodeSetNonlinearSolver");
+  }
+}
+
+CvodePlant::~CvodePlant() = default;
+
+int CvodePlant::evalRhs(double t, const double* y, double* ydot) {
+  return rhsWith(t, y, ydot, tau_held_, gimbal_lock_, non_finite_);
+}
+
+int CvodePlant::rhsWith(double t, const double* y, double* ydot, const Vector6<double>& tau,
+                        bool& gimbal_lock, bool& non_finite) const {
+  const Eigen::Map<const Vec12> x(y);
+  if (!x.allFinite()) {
+    non_finite = true;
+    return -1;
+  }
+  const Vector6<double> eta = x.head<6>();
+  const Vector6<double> nu = x.tail<6>();
+  Vector6<double> eta_dot;
+  if (etaDot(eta, nu, eta_dot, cos_theta_min_) != AttitudeStatus::kOk) {
+    gimbal_lock = true;
+    return -1;
+  }
+  Eigen::Map<Vec12> xd(ydot);
+  xd.head<6>() = eta_dot;
+  xd.tail<6>() = model_.accelerations(eta, nu, tau, disturbance_.evaluate(t));
+  return 0;
+}
+
+Vec12 CvodePlant::derivative(double t, const Vec12& x, const Vector6<double>& tau) const {
+  Vec12 xd = Vec12::Constant(std::nan(""));
+  bool gimbal = false, non_finite = false;
+  rhsWith(t, x.data(), xd.data(), tau.cwiseMax(-tau_max_).cwiseMin(tau_max_), gimbal, non_finite);
+  return xd;
+}
+
+AdvanceResult CvodePlant::advance(double t0, double t1, const Vector6<double>& tau, Vec12& x) {
+  AdvanceResult res;
+  // The actuators cannot exceed their limit, whatever the controller sends.
+  tau_held_ = tau.cwiseMax(-tau_max_).cwiseMin(tau_max_);
+  gimbal_lock_ = false;
+  non_finite_ = false;
+  N_Vector y = s_->y.get();
+  Eigen::Map<Vec12>(N_VGetArrayPointer(y)) = x;
+  void* mem = s_->mem.get();
+  auto fail = [&](int flag, const std::string& what) {
+    res.ok = false;
+    res.flag = flag;
+    res.message = what + " (" + flagName(flag) + ")";
+    return res;
+  };
+  int flag = CVodeReInit(mem, t0, y);
+  if (flag < 0) return fail(flag, "CVodeReInit");
+  flag = CVodeSetStopTime(mem, t1);
+  if (flag < 0) return fail(flag, "CVodeSetStopTime");
+  sunrealtype tret = t0;
+  flag = CVode(mem, t1, y, &tret, CV_NORMAL);
+
+  // Statistics of this interval (CVodeReInit reset them), also after a failure.
+  long nst = 0, nfe = 0, nsetups = 0, netf = 0, nni = 0, nncf = 0;
+  if (CVodeGetNumSteps(mem, &nst) == CV_SUCCESS) stats_.steps += nst;
+  if (CVodeGetNumRhsEvals(mem, &nfe) == CV_SUCCESS) stats_.rhs_evals += nfe;
+  if (CVodeGetNumLinSolvSetups(mem, &nsetups) == CV_SUCCESS) stats_.linear_setups += nsetups;
+  if (CVodeGetNumErrTestFails(mem, &netf) == CV_SUCCESS) stats_.error_test_fails += netf;
+  if (CVodeGetNonlinSolvStats(mem, &nni, &nncf) == CV_SUCCESS) {
+    stats_.nonlinear_iters += nni;
+    stats_.nonlinear_conv_fails += nncf;
+  }
+  if (options_.method == SolverMethod::kBdf) {
+    long nje = 0, nfeLS = 0;
+    if (CVodeGetNumJacEvals(mem, &nje) == CVLS_SUCCESS) stats_.jac_evals += nje;
+    if (CVodeGetNumLinRhsEvals(mem, &nfeLS) == CVLS_SUCCESS) stats_.rhs_evals_jac += nfeLS;
+  }
+
+  if (flag < 0) {
+    std::string what = "CVode failed";
+    if (gimbal_lock_)
+      what = "attitude reached the gimbal-lock guard |cos(theta)| < " + std::to_string(cos_theta_min_);
+    else if (non_finite_)
+      what = "non-finite state";
+    sunrealtype tcur = t0;
+    CVodeGetCurrentTime(mem, &tcur);
+    return fail(flag, what + " at t = " + std::to_string(tcur) + " s");
+  }
+  if (std::abs(tret - t1) > 1e-12 * std::max(1.0, std::abs(t1)))
+    return fail(flag, "CVode returned at t = " + std::to_string(tret) + " instead of the stop time");
+  x = Eigen::Map<const Vec12>(N_VGetArrayPointer(y));
+  if (!x.allFinite()) {
+    res.ok = false;
+    res.flag = flag;
+    res.message = "non-finite state at t = " + std::to_string(t1) + " s";
+  }
+  return res;
+}
+
+}  // namespace uuvtrack::sim

@@ -1,0 +1,265 @@
+#include "simulation.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+#include <system_error>
+
+#include <unistd.h>
+
+#include "uuvtrack/control/controller.hpp"
+#include "uuvtrack/core/math.hpp"
+#include "uuvtrack/kinematics/euler_zyx.hpp"
+
+namespace uuvtrack::sim {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* const kEta[6] = {"x[m]", "y[m]", "z[m]", "phi[rad]", "theta[rad]", "psi[rad]"};
+const char* const kEtaD[6] = {"x_d[m]", "y_d[m]", "z_d[m]", "phi_d[rad]", "theta_d[rad]", "psi_d[rad]"};
+const char* const kNu[6] = {"u[m/s]", "v[m/s]", "w[m/s]", "p[rad/s]", "q[rad/s]", "r[rad/s]"};
+const char* const kNuD[6] = {"u_d[m/s]", "v_d[m/s]", "w_d[m/s]", "p_d[rad/s]", "q_d[rad/s]", "r_d[rad/s]"};
+const char* const kTau[6] = {"tau_u[N]", "tau_v[N]", "tau_w[N]", "tau_p[Nm]", "tau_q[Nm]", "tau_r[Nm]"};
+const char* const kSent[6] = {"sent_u[N]", "sent_v[N]", "sent_w[N]", "sent_p[Nm]", "sent_q[Nm]", "sent_r[Nm]"};
+const char* const kTrig[6] = {"trig_u", "trig_v", "trig_w", "trig_p", "trig_q", "trig_r"};
+const char* const kSLoc[6] = {"S_x", "S_y", "S_z", "S_phi", "S_theta", "S_psi"};
+const char* const kSSpd[6] = {"S_u", "S_v", "S_w", "S_p", "S_q", "S_r"};
+const char* const kENu[6] = {"e_u[m/s]", "e_v[m/s]", "e_w[m/s]", "e_p[rad/s]", "e_q[rad/s]", "e_r[rad/s]"};
+const char* const kChannel[6] = {"u", "v", "w", "p", "q", "r"};
+
+/// Accumulates one 3-axis error figure.
+class ErrorAccumulator {
+ public:
+  void add(double t, const Vector3<double>& e, double final_start) {
+    sum_sq_ += e.squaredNorm();
+    ++n_;
+    if (t >= final_start) final_max_ = std::max(final_max_, e.cwiseAbs().maxCoeff());
+  }
+  ErrorFigure figure() const {
+    return ErrorFigure{n_ ? std::sqrt(sum_sq_ / static_cast<double>(n_)) : 0.0, final_max_};
+  }
+
+ private:
+  double sum_sq_ = 0;
+  long n_ = 0;
+  double final_max_ = 0;
+};
+
+void failRun(RunResult& res, double t, const std::string& msg) {
+  res.ok = false;
+  res.failure_time = t;
+  res.failure_message = msg;
+}
+
+}  // namespace
+
+RunResult runScenario(const Scenario& sc, ControllerKind kind) {
+  RunResult res;
+  res.scenario = sc.name;
+  res.controller = controllerKindName(kind);
+  res.rows.reserve(static_cast<std::size_t>(sc.samples));
+
+  Controller<double> ctrl(sc.controller(kind));
+  CvodePlant plant(sc.plant, sc.disturbance, sc.solver, sc.cos_theta_min);
+
+  Vec12 x;
+  x << sc.eta0, sc.nu0;
+  const double T = sc.control_period;
+  const double final_start = sc.duration - kFinalWindow - 1e-9 * sc.duration;
+  ErrorAccumulator pos, ang, lin, angv;
+  std::array<double, 6> last_event{};
+  std::array<double, 6> interval_sum{};
+  std::array<int, 6> intervals{};
+  std::array<int, 6> saturated{};
+  for (IntervalFigure& f : res.trigger_interval) f = IntervalFigure{};
+
+  const auto wall0 = std::chrono::steady_clock::now();
+  res.final_time = 0;
+  for (int k = 0; k < sc.samples; ++k) {
+    const double t = k * T;
+    const Vec6 eta = x.head<6>();
+    const Vec6 nu = x.tail<6>();
+    const Reference<double> ref = sc.trajectory.evaluate(t);
+    const Vec6 tau = ctrl.update(t, eta, nu, ref);
+    const ControllerStatus<double>& st = ctrl.status();
+
+    SampleRow row;
+    row.t = t;
+    row.eta = eta;
+    row.eta_d = ref.eta_d;
+    row.nu = nu;
+    row.nu_d = st.nu_d;
+    row.tau_computed = st.tau_computed;
+    row.tau_sent = st.tau_sent;
+    row.s_location = st.s_location;
+    row.s_speed = st.s_speed;
+    row.triggered = st.triggered;
+    row.saturated = st.saturated;
+    // Errors: pose error with wrapped angles; velocity error against J^-1 eta_d_dot.
+    const Vec6 e = poseError(eta, ref.eta_d);
+    const Vec6 e_nu = nu - Jinv(eta) * ref.eta_d_dot;
+    row.e_nu = e_nu;
+    res.rows.push_back(row);
+
+    pos.add(t, e.head<3>(), final_start);
+    ang.add(t, e.tail<3>(), final_start);
+    lin.add(t, e_nu.head<3>(), final_start);
+    angv.add(t, e_nu.tail<3>(), final_start);
+    for (int i = 0; i < 6; ++i) {
+      const std::size_t c = static_cast<std::size_t>(i);
+      if (st.saturated[c]) ++saturated[c];
+      if (!st.triggered[c]) continue;
+      if (res.triggers[c] > 0) {
+        const double dt = t - last_event[c];
+        IntervalFigure& f = res.trigger_interval[c];
+        f.min = intervals[c] ? std::min(f.min, dt) : dt;
+        f.max = std::max(f.max, dt);
+        interval_sum[c] += dt;
+        ++intervals[c];
+      }
+      last_event[c] = t;
+      ++res.triggers[c];
+    }
+
+    if (st.input_rejected) {
+      failRun(res, t, "the controller rejected its input at t = " + std::to_string(t) + " s");
+      break;
+    }
+    if (st.attitude == AttitudeStatus::kNearGimbalLock) {
+      failRun(res, t, "attitude reached the controller's gimbal-lock guard at t = " + std::to_string(t) +
+                          " s (theta = " + std::to_string(eta(4)) + " rad)");
+      break;
+    }
+    const AdvanceResult adv = plant.advance(t, (k + 1) * T, tau, x);
+    if (!adv.ok) {
+      failRun(res, t, adv.message + " while integrating [" + std::to_string(t) + ", " +
+                          std::to_string((k + 1) * T) + "] s");
+      break;
+    }
+    res.final_time = (k + 1) * T;
+  }
+  res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+
+  res.final_state = x;
+  res.solver = plant.stats();
+  res.rejected_samples = ctrl.status().rejected_samples;
+  res.position = pos.figure();
+  res.angle = ang.figure();
+  res.linear_velocity = lin.figure();
+  res.angular_velocity = angv.figure();
+  const double n = static_cast<double>(std::max<std::size_t>(res.rows.size(), 1));
+  for (std::size_t c = 0; c < 6; ++c) {
+    res.saturated_fraction[c] = saturated[c] / n;
+    if (intervals[c] > 0) res.trigger_interval[c].mean = interval_sum[c] / intervals[c];
+  }
+  return res;
+}
+
+nlohmann::ordered_json summaryJson(const Scenario& sc, const RunResult& run) {
+  using nlohmann::ordered_json;
+  ordered_json j;
+  j["scenario"] = sc.name;
+  j["controller"] = run.controller;
+  j["status"] = run.ok ? "ok" : "failed";
+  if (!run.ok) j["failure"] = {{"time_s", run.failure_time}, {"message", run.failure_message}};
+  j["duration_s"] = sc.duration;
+  j["control_period_s"] = sc.control_period;
+  j["samples"] = run.rows.size();
+  ordered_json trig, intervals, sat;
+  for (std::size_t c = 0; c < 6; ++c) {
+    trig[kChannel[c]] = run.triggers[c];
+    const IntervalFigure& f = run.trigger_interval[c];
+    intervals[kChannel[c]] = {{"min", f.min}, {"max", f.max}, {"mean", f.mean}};
+    sat[kChannel[c]] = run.saturated_fraction[c];
+  }
+  j["triggers"] = trig;
+  j["trigger_interval_s"] = intervals;
+  auto fig = [](const ErrorFigure& f) { return ordered_json{{"rms", f.rms}, {"final_max", f.final_max}}; };
+  j["errors"] = {{"position_m", fig(run.position)},
+                 {"angle_rad", fig(run.angle)},
+                 {"linear_velocity_mps", fig(run.linear_velocity)},
+                 {"angular_velocity_radps", fig(run.angular_velocity)}};
+  j["final_window_s"] = kFinalWindow;
+  j["saturated_fraction"] = sat;
+  j["solver"] = {{"steps", run.solver.steps},
+                 {"rhs_evals", run.solver.rhs_evals},
+                 {"wall_s", run.wall_s},
+                 {"method", sc.solver.method == SolverMethod::kBdf ? "bdf" : "adams"},
+                 {"rtol", sc.solver.rtol},
+                 {"atol", sc.solver.atol},
+                 {"error_test_fails", run.solver.error_test_fails},
+                 {"nonlinear_iters", run.solver.nonlinear_iters},
+                 {"nonlinear_conv_fails", run.solver.nonlinear_conv_fails},
+                 {"linear_setups", run.solver.linear_setups},
+                 {"jac_evals", run.solver.jac_evals},
+                 {"rhs_evals_jac", run.solver.rhs_evals_jac}};
+  std::vector<double> eta(run.final_state.data(), run.final_state.data() + 6);
+  std::vector<double> nu(run.final_state.data() + 6, run.final_state.data() + 12);
+  j["final_state"] = {{"t_s", run.final_time}, {"eta", eta}, {"nu", nu}};
+  j["controller_rejected_samples"] = run.rejected_samples;
+  j["scenario_file"] = sc.file;
+  return j;
+}
+
+std::string csvHeader() {
+  std::string h = "t[s]";
+  for (const char* const* names : {kEta, kEtaD, kNu, kNuD, kTau, kSent, kTrig, kSLoc, kSSpd, kENu})
+    for (int i = 0; i < 6; ++i) h += std::string(",") + names[i];
+  return h;
+}
+
+void writeRunFiles(const Scenario& sc, const RunResult& run, const fs::path& dir) {
+  fs::create_directories(dir);
+  {
+    std::ofstream csv(dir / "timeseries.csv");
+    if (!csv) throw std::runtime_error("cannot write " + (dir / "timeseries.csv").string());
+    csv << csvHeader() << '\n';
+    char buf[32];
+    auto put = [&](double v) {
+      std::snprintf(buf, sizeof buf, ",%.10g", v);
+      csv << buf;
+    };
+    for (const SampleRow& r : run.rows) {
+      std::snprintf(buf, sizeof buf, "%.10g", r.t);
+      csv << buf;
+      for (const Vec6* v : {&r.eta, &r.eta_d, &r.nu, &r.nu_d, &r.tau_computed, &r.tau_sent})
+        for (int i = 0; i < 6; ++i) put((*v)(i));
+      for (bool b : r.triggered) csv << (b ? ",1" : ",0");
+      for (const Vec6* v : {&r.s_location, &r.s_speed, &r.e_nu})
+        for (int i = 0; i < 6; ++i) put((*v)(i));
+      csv << '\n';
+    }
+    if (!csv) throw std::runtime_error("error writing " + (dir / "timeseries.csv").string());
+  }
+  std::ofstream js(dir / "summary.json");
+  if (!js) throw std::runtime_error("cannot write " + (dir / "summary.json").string());
+  js << summaryJson(sc, run).dump(2) << '\n';
+  if (!js) throw std::runtime_error("error writing " + (dir / "summary.json").string());
+}
+
+fs::path writeRunAtomically(const Scenario& sc, const RunResult& run, const fs::path& out_root) {
+  const fs::path parent = out_root / sc.name;
+  const fs::path final_dir = parent / run.controller;
+  const std::string tag = std::to_string(::getpid());
+  const fs::path tmp = parent / ("." + run.controller + ".tmp." + tag);
+  const fs::path old = parent / ("." + run.controller + ".old." + tag);
+  fs::create_directories(parent);
+  fs::remove_all(tmp);
+  try {
+    writeRunFiles(sc, run, tmp);
+    if (fs::exists(final_dir)) fs::rename(final_dir, old);
+    fs::rename(tmp, final_dir);
+    fs::remove_all(old);
+  } catch (...) {
+    std::error_code ec;
+    fs::remove_all(tmp, ec);
+    throw;
+  }
+  return final_dir;
+}
+
+}  // namespace uuvtrack::sim

@@ -1,0 +1,28 @@
+// Explicit instantiation of every controller class for float and double, so that every
+// member compiles under the project's warning flags.
+#include "uuvtrack/control/controller.hpp"
+
+namespace uuvtrack {
+template class EventTriggerGate<float, 6>;
+template class EventTriggerGate<double, 6>;
+template class EventTriggerGate<float, 1>;
+template class EventTriggerGate<double, 3>;
+template class LocationLoop<float>;
+template class LocationLoop<double>;
+template class SpeedLoop<float>;
+template class SpeedLoop<double>;
+template class DualLoopIsmc<float>;
+template class DualLoopIsmc<double>;
+template class Pid<float>;
+template class Pid<double>;
+template class DualLoopPid<float>;
+template class DualLoopPid<double>;
+template class Controller<float>;
+template class Controller<double>;
+template ValidationResult validate<float>(const ControllerParams<float>&);
+template ValidationResult validate<double>(const ControllerParams<double>&);
+template ControllerParams<float> defaultControllerParams<float>(ControllerKind);
+template ControllerParams<double> defaultControllerParams<double>(ControllerKind);
+template ControllerParams<float> table2ControllerParams<float>();
+template ControllerParams<double> table2ControllerParams<double>();
+}  // namespace uuvtrack

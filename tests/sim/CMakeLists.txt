@@ -1,0 +1,8 @@
+# Simulator tests (label `sim`, Catch2 tag [sim]): trajectories, scenario reader, CVODE
+# plant, closed-loop runs of both paper scenarios, the uuvsim command line.
+uuvtrack_add_test(NAME test_sim
+  SOURCES test_trajectory.cpp test_plant.cpp test_scenario.cpp test_closed_loop.cpp test_cli.cpp
+  LABELS sim
+  LIBS uuvsim_core)
+add_dependencies(test_sim uuvsim)
+target_compile_definitions(test_sim PRIVATE UUVSIM_EXE="$<TARGET_FILE:uuvsim>")

@@ -1,0 +1,158 @@
+// The uuvsim binary: exit codes, messages, and what it leaves on disk.
+#include <catch2/catch.hpp>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace fs = std::filesystem;
+using Catch::Matchers::Contains;
+
+namespace {
+
+struct Sandbox {
+  fs::path dir;
+  explicit Sandbox(const std::string& tag)
+      : dir(fs::temp_directory_path() / ("uuvsim_cli_" + tag + "_" + std::to_string(::getpid()))) {
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  ~Sandbox() { fs::remove_all(dir); }
+  fs::path write(const std::string& name, const std::string& text) const {
+    std::ofstream(dir / name) << text;
+    return dir / name;
+  }
+};
+
+/// Runs uuvsim with `args` in `cwd`; returns the exit code, output in `log`.
+int uuvsim(const fs::path& cwd, const std::string& args, std::string& log) {
+  const fs::path out = cwd / "log.txt";
+  const std::string cmd = "cd '" + cwd.string() + "' && '" + UUVSIM_EXE + "' " + args + " > '" + out.string() + "' 2>&1";
+  const int status = std::system(cmd.c_str());
+  std::ifstream in(out);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  log = ss.str();
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+const std::string kGood =
+    "name: small\n"
+    "duration: 2\n"
+    "control_period: 0.1\n"
+    "trajectory: {type: setpoint, pose: [1, 0, 0, 0, 0, 0]}\n";
+
+}  // namespace
+
+TEST_CASE("uuvsim: a bad field fails with file, line and key and writes nothing", "[sim][cli]") {
+  Sandbox box("bad");
+  box.write("bad.yaml",
+            "name: broken\n"
+            "duration: 2\n"
+            "control_period: -0.1\n"
+            "trajectory: {type: setpoint, pose: [1, 0, 0, 0, 0, 0]}\n");
+  std::string log;
+  const int rc = uuvsim(box.dir, "run bad.yaml --out out", log);
+  INFO(log);
+  CHECK(rc != 0);
+  CHECK_THAT(log, Contains("bad.yaml:3: key 'control_period': must be > 0"));
+  CHECK_FALSE(fs::exists(box.dir / "out" / "broken"));
+  CHECK_FALSE(fs::exists(box.dir / "out"));
+  // One bad file among good ones: nothing runs at all.
+  box.write("good.yaml", kGood);
+  CHECK(uuvsim(box.dir, "run good.yaml bad.yaml --out out", log) != 0);
+  CHECK_FALSE(fs::exists(box.dir / "out"));
+  // validate reports the same and exits non-zero; a good file validates.
+  CHECK(uuvsim(box.dir, "validate bad.yaml", log) != 0);
+  CHECK_THAT(log, Contains("bad.yaml:3: key 'control_period'"));
+  CHECK(uuvsim(box.dir, "validate good.yaml", log) == 0);
+}
+
+TEST_CASE("uuvsim: more bad inputs", "[sim][cli]") {
+  Sandbox box("more");
+  struct Case {
+    const char* text;
+    const char* expect;
+  } cases[] = {
+      {"name: a\nduration: 2\ncontrol_period: 0.1\nthrust_limt: 200\ntrajectory: {type: setpoint, pose: [1, 0, 0, 0, 0, 0]}\n",
+       "c.yaml:4: key 'thrust_limt': unknown key"},
+      {"name: a\nduration: .inf\ncontrol_period: 0.1\ntrajectory: {type: setpoint, pose: [1, 0, 0, 0, 0, 0]}\n",
+       "c.yaml:2: key 'duration': must be finite"},
+      {"name: a\nduration: 2\ncontrol_period: {value: 0.1}\ntrajectory: {type: setpoint, pose: [1, 0, 0, 0, 0, 0]}\n",
+       "c.yaml:3: key 'control_period': expected a number"},
+      {"name: a\nduration: 2.05\ncontrol_period: 0.1\ntrajectory: {type: setpoint, pose: [1, 0, 0, 0, 0, 0]}\n",
+       "c.yaml:2: key 'duration': must be a whole number of control periods"},
+  };
+  for (const Case& c : cases) {
+    box.write("c.yaml", c.text);
+    std::string log;
+    const int rc = uuvsim(box.dir, "run c.yaml --out out", log);
+    INFO(log);
+    CHECK(rc != 0);
+    CHECK_THAT(log, Contains(c.expect));
+    CHECK_FALSE(fs::exists(box.dir / "out"));
+  }
+  std::string log;
+  box.write("good.yaml", kGood);
+  CHECK(uuvsim(box.dir, "run good.yaml --controller lqr --out out", log) != 0);
+  CHECK_THAT(log, Contains("lqr"));
+}
+
+TEST_CASE("uuvsim: a run writes summary and CSV atomically", "[sim][cli]") {
+  Sandbox box("good");
+  box.write("good.yaml", kGood);
+  std::string log;
+  REQUIRE(uuvsim(box.dir, "run good.yaml --controller pid,edlismc --out out", log) == 0);
+  INFO(log);
+  CHECK_THAT(log, Contains("edlismc") && Contains("pid") && Contains("Triggers"));
+  for (const char* c : {"pid", "edlismc"}) {
+    const fs::path d = box.dir / "out" / "small" / c;
+    CHECK(fs::exists(d / "timeseries.csv"));
+    std::ifstream js(d / "summary.json");
+    const nlohmann::json j = nlohmann::json::parse(js);
+    CHECK(j["status"] == "ok");
+    CHECK(j["samples"] == 20);
+    CHECK(j["controller"] == c);
+    CHECK(j["scenario"] == "small");
+    for (const char* k : {"duration_s", "control_period_s", "triggers", "trigger_interval_s", "errors",
+                          "saturated_fraction", "solver"})
+      CHECK(j.contains(k));
+  }
+  CHECK_FALSE(fs::exists(box.dir / "out" / "small" / "dlpid"));
+  // A rerun replaces the result; no temporary folders remain.
+  REQUIRE(uuvsim(box.dir, "run good.yaml -c pid --out out", log) == 0);
+  int entries = 0;
+  for (const auto& e : fs::directory_iterator(box.dir / "out" / "small")) {
+    ++entries;
+    CHECK(e.path().filename().string().rfind('.', 0) != 0);
+  }
+  CHECK(entries == 2);
+}
+
+TEST_CASE("uuvsim: a numerical failure keeps the CSV, marks the summary and exits non-zero", "[sim][cli]") {
+  Sandbox box("fail");
+  box.write("fail.yaml", kGood + "solver: {max_steps: 3}\n");  // CVODE: too much work
+  std::string log;
+  const int rc = uuvsim(box.dir, "run fail.yaml -c dlismc --out out", log);
+  INFO(log);
+  CHECK(rc != 0);
+  CHECK_THAT(log, Contains("CV_TOO_MUCH_WORK") && Contains("t = 0"));
+  const fs::path d = box.dir / "out" / "small" / "dlismc";
+  std::ifstream js(d / "summary.json");
+  REQUIRE(js);
+  const nlohmann::json j = nlohmann::json::parse(js);
+  CHECK(j["status"] == "failed");
+  CHECK(j["failure"]["time_s"] == 0.0);
+  CHECK_THAT(j["failure"]["message"].get<std::string>(), Contains("CV_TOO_MUCH_WORK"));
+  std::ifstream csv(d / "timeseries.csv");
+  int lines = 0;
+  for (std::string l; std::getline(csv, l);) ++lines;
+  CHECK(lines == 2);  // header + the sample at t = 0
+}

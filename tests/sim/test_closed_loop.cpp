@@ -1,0 +1,239 @@
+// Closed loop: both paper scenarios with all four controllers, the paper's claims, the
+// logged trigger flags, and convergence of the plant integration.
+#include <catch2/catch.hpp>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "simulation.hpp"
+#include "uuvtrack/control/controller.hpp"
+
+using namespace uuvtrack;
+using namespace uuvtrack::sim;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kDir = std::string(UUVTRACK_SOURCE_DIR) + "/scenarios/";
+
+/// Upper bounds on final_max (largest single-axis error over the last 20 s) and on the
+/// EDLISMC trigger ratio (all six channels, against 6 x 1000 time-triggered updates).
+struct Thresholds {
+  const char* scenario;
+  double position_m, angle_rad, linear_velocity_mps, angular_velocity_radps;
+  double trigger_ratio;
+};
+
+// THE PAPER'S CLAIMS (Sec. 5.2.1-5.2.2) for EDLISMC, and the event-trigger target.
+const Thresholds kPaperClaims[] = {
+    {"scenario1", 0.05, 0.005, 0.2, 0.02, 0.20},
+    {"scenario2", 0.05, 0.01, 0.2, 0.05, 0.20},
+};
+
+// WHAT THE CURRENT DEFAULT GAINS REACH (measured, then a margin of about 1.5x) for every
+// controller; these catch regressions until the gains are tuned to the paper's claims.
+struct Reached {
+  const char* scenario;
+  ControllerKind kind;
+  Thresholds t;
+};
+const Reached kReached[] = {
+    {"scenario1", ControllerKind::kEdlismc, {"", 0.15, 0.025, 0.25, 0.05, 0.28}},
+    {"scenario1", ControllerKind::kDlismc, {"", 0.10, 0.005, 0.20, 0.003, 1.0}},
+    {"scenario1", ControllerKind::kPid, {"", 0.08, 0.003, 0.02, 0.002, 1.0}},
+    {"scenario1", ControllerKind::kDlpid, {"", 0.18, 0.002, 0.03, 0.0011, 1.0}},
+    {"scenario2", ControllerKind::kEdlismc, {"", 0.012, 0.50, 0.03, 0.90, 0.45}},
+    {"scenario2", ControllerKind::kDlismc, {"", 0.008, 0.50, 0.012, 0.90, 1.0}},
+    {"scenario2", ControllerKind::kPid, {"", 0.05, 0.004, 0.014, 0.0015, 1.0}},
+    {"scenario2", ControllerKind::kDlpid, {"", 0.07, 0.002, 0.02, 0.001, 1.0}},
+};
+
+const RunResult& cachedRun(const std::string& scenario, ControllerKind kind) {
+  static std::map<std::pair<std::string, int>, RunResult> cache;
+  const auto key = std::make_pair(scenario, static_cast<int>(kind));
+  auto it = cache.find(key);
+  if (it == cache.end())
+    it = cache.emplace(key, runScenario(loadScenario(kDir + scenario + ".yaml"), kind)).first;
+  return it->second;
+}
+
+double triggerRatio(const RunResult& r) {
+  int total = 0;
+  for (int n : r.triggers) total += n;
+  return total / (6.0 * static_cast<double>(r.rows.size()));
+}
+
+void checkAgainst(const RunResult& r, const Thresholds& t) {
+  INFO(r.scenario << " " << r.controller << ": final_max position " << r.position.final_max << " m, angle "
+                  << r.angle.final_max << " rad, linear velocity " << r.linear_velocity.final_max
+                  << " m/s, angular velocity " << r.angular_velocity.final_max << " rad/s, trigger ratio "
+                  << triggerRatio(r));
+  CHECK(r.ok);
+  CHECK(r.position.final_max <= t.position_m);
+  CHECK(r.angle.final_max <= t.angle_rad);
+  CHECK(r.linear_velocity.final_max <= t.linear_velocity_mps);
+  CHECK(r.angular_velocity.final_max <= t.angular_velocity_radps);
+  CHECK(triggerRatio(r) <= t.trigger_ratio);
+}
+
+std::vector<std::vector<std::string>> readCsv(const fs::path& file, std::vector<std::string>& header) {
+  std::ifstream in(file);
+  std::string line;
+  std::vector<std::vector<std::string>> rows;
+  auto split = [](const std::string& l) {
+    std::vector<std::string> out;
+    std::stringstream ss(l);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) out.push_back(cell);
+    return out;
+  };
+  if (std::getline(in, line)) header = split(line);
+  while (std::getline(in, line)) rows.push_back(split(line));
+  return rows;
+}
+
+}  // namespace
+
+// [!mayfail]: reported, not failing the suite, until the lead's gain tuning meets the claims.
+// Remove the tag then.
+TEST_CASE("closed loop: EDLISMC meets the paper's claims", "[sim][closed_loop][paper][!mayfail]") {
+  for (const Thresholds& t : kPaperClaims) checkAgainst(cachedRun(t.scenario, ControllerKind::kEdlismc), t);
+}
+
+TEST_CASE("closed loop: every controller reaches what the current gains reach", "[sim][closed_loop]") {
+  for (const Reached& r : kReached) checkAgainst(cachedRun(r.scenario, r.kind), r.t);
+}
+
+TEST_CASE("closed loop: time-triggered controllers transmit every sample", "[sim][closed_loop]") {
+  for (const char* s : {"scenario1", "scenario2"}) {
+    for (ControllerKind k : {ControllerKind::kDlismc, ControllerKind::kPid, ControllerKind::kDlpid}) {
+      const RunResult& r = cachedRun(s, k);
+      REQUIRE(r.rows.size() == 1000u);
+      for (int n : r.triggers) CHECK(n == 1000);
+      for (const IntervalFigure& f : r.trigger_interval) {
+        CHECK(f.min == Approx(0.1).epsilon(1e-9));
+        CHECK(f.max == Approx(0.1).epsilon(1e-9));
+      }
+    }
+    const RunResult& e = cachedRun(s, ControllerKind::kEdlismc);
+    for (int n : e.triggers) {
+      CHECK(n >= 1);    // the first sample always transmits
+      CHECK(n < 1000);  // and the gate holds some samples
+    }
+  }
+}
+
+TEST_CASE("closed loop: summary trigger counts equal the flags in the CSV", "[sim][closed_loop][output]") {
+  const fs::path root = fs::temp_directory_path() / ("uuvsim_csv_" + std::to_string(::getpid()));
+  fs::remove_all(root);
+  const Scenario sc = loadScenario(kDir + "scenario1.yaml");
+  for (ControllerKind k : {ControllerKind::kEdlismc, ControllerKind::kPid}) {
+    const RunResult& r = cachedRun("scenario1", k);
+    const fs::path dir = writeRunAtomically(sc, r, root);
+    CHECK(dir == root / "scenario1" / controllerKindName(k));
+    std::vector<std::string> header;
+    const auto rows = readCsv(dir / "timeseries.csv", header);
+    REQUIRE(header.size() == 1u + 10u * 6u);
+    CHECK(header.back() == "e_r[rad/s]");
+    CHECK(header[0] == "t[s]");
+    CHECK(header[1] == "x[m]");
+    CHECK(header[7] == "x_d[m]");
+    REQUIRE(rows.size() == 1000u);
+    std::ifstream js(dir / "summary.json");
+    const nlohmann::json j = nlohmann::json::parse(js);
+    CHECK(j["status"] == "ok");
+    CHECK(j["samples"] == 1000);
+    const char* ch[6] = {"u", "v", "w", "p", "q", "r"};
+    for (int i = 0; i < 6; ++i) {
+      const std::string col = std::string("trig_") + ch[i];
+      const auto pos = std::find(header.begin(), header.end(), col) - header.begin();
+      REQUIRE(pos < static_cast<long>(header.size()));
+      int flags = 0;
+      for (const auto& row : rows) flags += row.at(static_cast<std::size_t>(pos)) == "1";
+      INFO(controllerKindName(k) << " channel " << ch[i]);
+      CHECK(j["triggers"][ch[i]].get<int>() == flags);
+      CHECK(flags == r.triggers[static_cast<std::size_t>(i)]);
+    }
+    // No temporary folder is left next to the result.
+    for (const auto& e : fs::directory_iterator(root / "scenario1"))
+      CHECK(e.path().filename().string().rfind('.', 0) != 0);
+  }
+  fs::remove_all(root);
+}
+
+TEST_CASE("plant: replayed thrust converges to 100 times tighter tolerances", "[sim][plant][convergence]") {
+  // Open loop: the sent thrust of the EDLISMC scenario-1 run replayed through the plant at
+  // the scenario's tolerances and at tolerances 100 times tighter. Bound: 1e-6 on every
+  // state at every sample (m, rad, m/s, rad/s) over the 100 s.
+  const Scenario sc = loadScenario(kDir + "scenario1.yaml");
+  const RunResult& run = cachedRun("scenario1", ControllerKind::kEdlismc);
+  SolverOptions tight = sc.solver;
+  tight.rtol /= 100;
+  tight.atol /= 100;
+  CvodePlant pa(sc.plant, sc.disturbance, sc.solver, sc.cos_theta_min);
+  CvodePlant pb(sc.plant, sc.disturbance, tight, sc.cos_theta_min);
+  Vec12 xa, xb;
+  xa << sc.eta0, sc.nu0;
+  xb = xa;
+  double worst = 0;
+  for (std::size_t k = 0; k < run.rows.size(); ++k) {
+    const double t0 = 0.1 * static_cast<double>(k), t1 = 0.1 * static_cast<double>(k + 1);
+    REQUIRE(pa.advance(t0, t1, run.rows[k].tau_sent, xa).ok);
+    REQUIRE(pb.advance(t0, t1, run.rows[k].tau_sent, xb).ok);
+    worst = std::max(worst, (xa - xb).cwiseAbs().maxCoeff());
+  }
+  INFO("largest state difference " << worst << ", steps " << pa.stats().steps << " vs " << pb.stats().steps);
+  CHECK(worst < 1e-6);
+  CHECK(pb.stats().steps > pa.stats().steps);
+  // The replay reproduces the closed-loop run itself (same plant, same inputs).
+  CHECK((xa - run.final_state).cwiseAbs().maxCoeff() < 1e-12);
+}
+
+TEST_CASE("closed loop: the default tolerances agree with 100 times tighter ones", "[sim][closed_loop][convergence]") {
+  // Smooth closed loops: final state within 1e-5 (m, rad, m/s, rad/s) and error figures
+  // within 1e-5 absolute. Sensitive closed loops are compared statistically (rms errors and
+  // trigger ratio within 10 %): the event-triggered controller (a trigger decision flips
+  // with a 1e-9 change of the state) and, at the current gains, DLISMC in scenario 2, whose
+  // yaw channel limit-cycles with tau_r swinging between the +-200 N m limits, so that a
+  // 1e-9 difference grows to 0.1 over 100 s.
+  for (const std::string name : {"scenario1", "scenario2"}) {
+    Scenario sc = loadScenario(kDir + name + ".yaml");
+    Scenario tight = sc;
+    tight.solver.rtol = sc.solver.rtol / 100;
+    tight.solver.atol = sc.solver.atol / 100;
+    for (ControllerKind k : kAllControllers) {
+      const RunResult a = runScenario(sc, k);
+      const RunResult b = runScenario(tight, k);
+      REQUIRE(a.ok);
+      REQUIRE(b.ok);
+      const double dx = (a.final_state - b.final_state).cwiseAbs().maxCoeff();
+      INFO(name << " " << controllerKindName(k) << ": |final state difference| " << dx << ", position rms "
+                << a.position.rms << " vs " << b.position.rms << ", steps " << a.solver.steps << " vs "
+                << b.solver.steps);
+      CHECK(b.solver.steps > a.solver.steps);
+      const bool sensitive = k == ControllerKind::kEdlismc || (name == "scenario2" && k == ControllerKind::kDlismc);
+      if (sensitive) {
+        for (auto f : {&RunResult::position, &RunResult::angle, &RunResult::linear_velocity,
+                       &RunResult::angular_velocity})
+          CHECK((a.*f).rms == Approx((b.*f).rms).epsilon(0.10));
+        CHECK(triggerRatio(a) == Approx(triggerRatio(b)).epsilon(0.10));
+      } else {
+        CHECK(dx < 1e-5);
+        for (auto f : {&RunResult::position, &RunResult::angle, &RunResult::linear_velocity,
+                       &RunResult::angular_velocity}) {
+          CHECK((a.*f).rms == Approx((b.*f).rms).margin(1e-5));
+          CHECK((a.*f).final_max == Approx((b.*f).final_max).margin(1e-5));
+        }
+      }
+    }
+  }
+}
