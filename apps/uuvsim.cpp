@@ -1,15 +1,25 @@
 // uuvsim: runs scenario files through the uuvtrack controllers and the CVODE plant.
 //   uuvsim run SCENARIO... [--controller edlismc|dlismc|pid|dlpid|all] [--out DIR]
 //   uuvsim validate SCENARIO...
+//   uuvsim montecarlo SCENARIO --runs N --seed S [--shard I/N] [--out FILE] [--controller ...] [--jobs J]
+//   uuvsim merge FILE... --out FILE
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
+#include "montecarlo.hpp"
 #include "scenario.hpp"
 #include "simulation.hpp"
 #include "uuvtrack/control/controller.hpp"
@@ -66,21 +76,30 @@ void printTables(const Scenario& sc, const std::vector<RunResult>& runs) {
   }
 }
 
+/// Names (or "all") to kinds, without repeats; false after printing an error.
+bool parseControllers(const std::vector<std::string>& controllers, std::vector<ControllerKind>& kinds) {
+  for (const std::string& c : controllers) {
+    std::vector<ControllerKind> add;
+    if (c == "all") {
+      add.assign(kAllControllers.begin(), kAllControllers.end());
+    } else {
+      ControllerKind k{};
+      if (!uuvtrack::controllerKindFromName(c.c_str(), k)) {
+        std::cerr << "uuvsim: unknown controller '" << c << "' (edlismc, dlismc, pid, dlpid, all)\n";
+        return false;
+      }
+      add.push_back(k);
+    }
+    for (ControllerKind k : add)
+      if (std::find(kinds.begin(), kinds.end(), k) == kinds.end()) kinds.push_back(k);
+  }
+  return true;
+}
+
 int runCommand(const std::vector<std::string>& files, const std::vector<std::string>& controllers,
                const std::string& out) {
   std::vector<ControllerKind> kinds;
-  for (const std::string& c : controllers) {
-    if (c == "all") {
-      for (ControllerKind k : kAllControllers) kinds.push_back(k);
-      continue;
-    }
-    ControllerKind k{};
-    if (!uuvtrack::controllerKindFromName(c.c_str(), k)) {
-      std::cerr << "uuvsim: unknown controller '" << c << "' (edlismc, dlismc, pid, dlpid, all)\n";
-      return 2;
-    }
-    kinds.push_back(k);
-  }
+  if (!parseControllers(controllers, kinds)) return 2;
   std::vector<Scenario> scenarios;
   if (!loadAll(files, scenarios)) {
     std::cerr << "uuvsim: nothing was run (fix the scenario files above)\n";
@@ -99,6 +118,8 @@ int runCommand(const std::vector<std::string>& files, const std::vector<std::str
     for (ControllerKind k : kinds) {
       runs.push_back(runScenario(sc, k));
       const RunResult& r = runs.back();
+      for (const std::string& w : r.warnings)
+        std::cerr << sc.file << ": " << r.controller << ": warning: " << w << '\n';
       const auto dir = writeRunAtomically(sc, r, out);
       if (!r.ok) {
         all_ok = false;
@@ -110,6 +131,139 @@ int runCommand(const std::vector<std::string>& files, const std::vector<std::str
   }
   std::printf("\nOutputs in %s/<scenario>/<controller>/{timeseries.csv,summary.json}\n", out.c_str());
   return all_ok ? 0 : 1;
+}
+
+struct MonteCarloArgs {
+  std::string scenario;
+  int runs = 100;
+  std::uint64_t seed = 1;
+  std::string shard = "1/1";
+  std::string out;
+  std::vector<std::string> controllers{"all"};
+  int jobs = 0;
+  double duration = 0;
+  MonteCarloConfig config;
+};
+
+bool parseShard(const std::string& s, Shard& shard) {
+  char slash = 0;
+  std::istringstream in(s);
+  if (!(in >> shard.index >> slash >> shard.count) || slash != '/' || !in.eof()) return false;
+  return shard.count >= 1 && shard.index >= 1 && shard.index <= shard.count;
+}
+
+void printMonteCarlo(const nlohmann::ordered_json& doc) {
+  const auto& cfg = doc["config"];
+  const auto& sum = doc["summary"];
+  std::printf("\n== Monte-Carlo %s: %d runs, seed %llu, %d of them here%s\n",
+              cfg["scenario"].get<std::string>().c_str(), cfg["runs"].get<int>(),
+              static_cast<unsigned long long>(cfg["seed"].get<std::uint64_t>()),
+              sum["runs_covered"].get<int>(), sum["complete"].get<bool>() ? "" : " (incomplete)");
+  if (cfg["claims"].is_null())
+    std::printf("no claims: block in the scenario file: success = the run completed\n");
+  std::printf("%-10s %8s %8s %9s  %-24s %-24s %-24s %-24s %s\n", "controller", "success", "failed",
+              "rate", "position p50/p95 [m]", "angle p50/p95 [rad]", "lin.vel p50/p95 [m/s]",
+              "ang.vel p50/p95 [rad/s]", "triggers p50");
+  for (const auto& [name, s] : sum["controllers"].items()) {
+    std::printf("%-10s %8d %8d %8.1f%% ", name.c_str(), s["successes"].get<int>(), s["failed_runs"].get<int>(),
+                100.0 * s["success_rate"].get<double>());
+    for (const char* f : {"position_m", "angle_rad", "linear_velocity_mps", "angular_velocity_radps"}) {
+      const auto& st = s["final_max"][f];
+      if (st.is_null())
+        std::printf(" %-24s", "-");
+      else
+        std::printf(" %11.4g/%-12.4g", st["p50"].get<double>(), st["p95"].get<double>());
+    }
+    if (s["triggers"].is_null())
+      std::printf(" -\n");
+    else
+      std::printf(" %.0f\n", s["triggers"]["p50"].get<double>());
+  }
+}
+
+int monteCarloCommand(MonteCarloArgs& a) {
+  Scenario sc;
+  try {
+    sc = loadScenario(a.scenario);
+  } catch (const ScenarioError& e) {
+    std::cerr << e.what() << "\nuuvsim: nothing was run\n";
+    return 2;
+  }
+  MonteCarloConfig& c = a.config;
+  c.runs = a.runs;
+  c.seed = a.seed;
+  c.controllers.clear();
+  if (!parseControllers(a.controllers, c.controllers)) return 2;
+  Shard shard;
+  if (!parseShard(a.shard, shard)) {
+    std::cerr << "uuvsim: --shard '" << a.shard << "' must be I/N with 1 <= I <= N\n";
+    return 2;
+  }
+  if (a.duration > 0) {
+    const double n = std::round(a.duration / sc.control_period);
+    if (n < 1 || std::abs(n * sc.control_period - a.duration) > 1e-9 * a.duration) {
+      std::cerr << "uuvsim: --duration " << a.duration << " is not a whole number of control periods ("
+                << sc.control_period << " s)\n";
+      return 2;
+    }
+    c.duration = a.duration;
+  }
+  if (!(c.param_spread >= 0 && c.param_spread < 1) || !(c.disturbance_min > 0) ||
+      !(c.disturbance_max >= c.disturbance_min)) {
+    std::cerr << "uuvsim: need 0 <= --param-spread < 1 and 0 < disturbance min <= max\n";
+    return 2;
+  }
+  for (double v : {c.noise_eta[0], c.noise_eta[1], c.noise_nu[0], c.noise_nu[1], c.offset_eta[0],
+                   c.offset_eta[1], c.offset_nu[0], c.offset_nu[1]})
+    if (!(v >= 0) || !std::isfinite(v)) {
+      std::cerr << "uuvsim: noise sigmas and offsets must be finite and >= 0\n";
+      return 2;
+    }
+  int jobs = a.jobs > 0 ? a.jobs : static_cast<int>(std::thread::hardware_concurrency());
+  if (jobs < 1) jobs = 1;
+  std::string out = a.out;
+  if (out.empty())
+    out = "out/" + sc.name + "/montecarlo" +
+          (shard.count == 1 ? std::string() : "-" + std::to_string(shard.index) + "of" + std::to_string(shard.count)) +
+          ".json";
+  const nlohmann::ordered_json doc = runMonteCarlo(sc, c, shard, jobs, ::isatty(2) != 0);
+  const std::filesystem::path path(out);
+  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+  writeFileAtomically(path, doc.dump(1) + "\n");
+  printMonteCarlo(doc);
+  std::printf("wall time %.1f s with %d threads; written %s\n", doc["info"]["wall_s"].get<double>(),
+              doc["info"]["jobs"].get<int>(), out.c_str());
+  return 0;
+}
+
+int mergeCommand(const std::vector<std::string>& files, const std::string& out) {
+  std::vector<nlohmann::ordered_json> docs;
+  for (const std::string& f : files) {
+    std::ifstream in(f);
+    if (!in) {
+      std::cerr << "uuvsim: cannot read " << f << '\n';
+      return 2;
+    }
+    try {
+      docs.push_back(nlohmann::ordered_json::parse(in));
+    } catch (const std::exception& e) {
+      std::cerr << f << ": not JSON: " << e.what() << '\n';
+      return 2;
+    }
+  }
+  nlohmann::ordered_json doc;
+  try {
+    doc = mergeMonteCarlo(docs);
+  } catch (const std::exception& e) {
+    std::cerr << "uuvsim merge: " << e.what() << '\n';
+    return 2;
+  }
+  const std::filesystem::path path(out);
+  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+  writeFileAtomically(path, doc.dump(1) + "\n");
+  printMonteCarlo(doc);
+  std::printf("merged %zu files; written %s\n", files.size(), out.c_str());
+  return doc["summary"]["complete"].get<bool>() ? 0 : 1;
 }
 
 }  // namespace
@@ -133,10 +287,57 @@ int main(int argc, char** argv) {
   CLI::App* val = app.add_subcommand("validate", "Check scenario files (exit 0 when all are valid)");
   val->add_option("scenarios", validate_files, "Scenario YAML files")->required()->check(CLI::ExistingFile);
 
+  MonteCarloArgs mc;
+  CLI::App* montecarlo = app.add_subcommand(
+      "montecarlo", "Robustness study: runs with the plant perturbed, scaled disturbances, measurement "
+                    "noise and random initial offsets; writes a summary JSON with per-run records");
+  montecarlo->add_option("scenario", mc.scenario, "Scenario YAML file")->required()->check(CLI::ExistingFile);
+  montecarlo->add_option("--runs,-n", mc.runs, "Number of runs (indices 0..N-1)")->capture_default_str()
+      ->check(CLI::Range(1, 100000000));
+  montecarlo->add_option("--seed,-s", mc.seed, "Seed; run i draws from generators seeded by (seed, i) only")
+      ->capture_default_str();
+  montecarlo->add_option("--shard", mc.shard, "Run the I-th of N disjoint slices (i % N == I-1), 1 <= I <= N")
+      ->capture_default_str();
+  montecarlo->add_option("--out,-o", mc.out, "Summary JSON (default out/<scenario>/montecarlo[-IofN].json)");
+  montecarlo->add_option("--controller,-c", mc.controllers, "edlismc, dlismc, pid, dlpid or all")
+      ->delimiter(',')
+      ->capture_default_str();
+  montecarlo->add_option("--jobs,-j", mc.jobs, "Threads (default: hardware concurrency)");
+  montecarlo->add_option("--duration", mc.duration, "Override the scenario's duration [s] (whole periods)");
+  montecarlo->add_option("--param-spread", mc.config.param_spread,
+                         "Plant mass, inertias, dampings x U[1-s, 1+s] against the controllers' model")
+      ->capture_default_str();
+  montecarlo->add_option("--disturbance-min", mc.config.disturbance_min, "Disturbance factor, log-uniform: min")
+      ->capture_default_str();
+  montecarlo->add_option("--disturbance-max", mc.config.disturbance_max, "Disturbance factor, log-uniform: max")
+      ->capture_default_str();
+  montecarlo->add_option("--noise-eta", mc.config.noise_eta, "Measurement noise sigma: position [m], angle [rad]")
+      ->delimiter(',')
+      ->capture_default_str();
+  montecarlo->add_option("--noise-nu", mc.config.noise_nu,
+                         "Measurement noise sigma: linear [m/s], angular [rad/s]")
+      ->delimiter(',')
+      ->capture_default_str();
+  montecarlo->add_option("--offset-eta", mc.config.offset_eta, "Initial offset eta(0) += U[-a, a]: position [m], angle [rad]")
+      ->delimiter(',')
+      ->capture_default_str();
+  montecarlo->add_option("--offset-nu", mc.config.offset_nu,
+                         "Initial offset nu(0) += U[-a, a]: linear [m/s], angular [rad/s]")
+      ->delimiter(',')
+      ->capture_default_str();
+
+  std::vector<std::string> merge_files;
+  std::string merge_out;
+  CLI::App* merge = app.add_subcommand("merge", "Combine montecarlo shard summaries into one (exact)");
+  merge->add_option("files", merge_files, "Shard summary JSON files")->required()->check(CLI::ExistingFile);
+  merge->add_option("--out,-o", merge_out, "Merged summary JSON")->required();
+
   CLI11_PARSE(app, argc, argv);
 
   try {
     if (*run) return runCommand(run_files, controllers, out);
+    if (*montecarlo) return monteCarloCommand(mc);
+    if (*merge) return mergeCommand(merge_files, merge_out);
     std::vector<Scenario> scenarios;
     const bool ok = loadAll(validate_files, scenarios);
     for (const Scenario& sc : scenarios)

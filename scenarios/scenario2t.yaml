@@ -39,3 +39,12 @@ solver:
   method: adams
   rtol: 1.0e-8
   atol: 1.0e-9
+
+# The paper's error claims for this scenario (Sec. 5.2.2): the largest single-axis error
+# over the final window (summary final_max) must stay below these. uuvsim montecarlo counts
+# a run as a success when all four hold.
+claims:
+  position_m: 0.05
+  angle_rad: 0.01
+  linear_velocity_mps: 0.2
+  angular_velocity_radps: 0.05

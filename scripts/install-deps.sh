@@ -25,6 +25,7 @@ packages=(
   libsundials-dev        # simulator: CVODE
   libyaml-cpp-dev        # simulator: scenario files
   libcli11-dev           # simulator: command line
+  libbenchmark-dev       # benchmarks (bench/, scripts/bench.sh)
   python3 python3-matplotlib  # plots and the README results table
 )
 

@@ -36,6 +36,12 @@ T* checkPtr(T* p, const char* what) {
   return p;
 }
 
+/// CVODE's messages go to the plant (the last error is added to the failure message)
+/// instead of stderr: a failed Monte-Carlo run must not flood the terminal.
+void cvodeErrHandler(int error_code, const char* module, const char* function, char* msg, void* user) {
+  static_cast<CvodePlant*>(user)->solverMessage(error_code, module, function, msg);
+}
+
 int cvodeRhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
   return static_cast<CvodePlant*>(user)->evalRhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
 }
@@ -91,6 +97,7 @@ CvodePlant::CvodePlant(const VehicleParams<double>& vehicle, const Disturbance& 
   void* mem = s_->mem.get();
   check(CVodeInit(mem, cvodeRhs, 0.0, s_->y.get()), "CVodeInit");
   check(CVodeSetUserData(mem, this), "CVodeSetUserData");
+  check(CVodeSetErrHandlerFn(mem, cvodeErrHandler, this), "CVodeSetErrHandlerFn");
   check(CVodeSStolerances(mem, options_.rtol, options_.atol), "CVodeSStolerances");
   check(CVodeSetMaxNumSteps(mem, options_.max_steps), "CVodeSetMaxNumSteps");
   if (options_.method == SolverMethod::kBdf) {
@@ -104,6 +111,13 @@ CvodePlant::CvodePlant(const VehicleParams<double>& vehicle, const Disturbance& 
 }
 
 CvodePlant::~CvodePlant() = default;
+
+void CvodePlant::solverMessage(int error_code, const char* module, const char* function, const char* msg) {
+  if (error_code < 0)
+    last_error_ = std::string(module ? module : "") + " " + (function ? function : "") + ": " + (msg ? msg : "");
+  else
+    ++warnings_;
+}
 
 int CvodePlant::evalRhs(double t, const double* y, double* ydot) {
   return rhsWith(t, y, ydot, tau_held_, gimbal_lock_, non_finite_);
@@ -142,6 +156,7 @@ AdvanceResult CvodePlant::advance(double t0, double t1, const Vector6<double>& t
   tau_held_ = tau.cwiseMax(-tau_max_).cwiseMin(tau_max_);
   gimbal_lock_ = false;
   non_finite_ = false;
+  last_error_.clear();
   N_Vector y = s_->y.get();
   Eigen::Map<Vec12>(N_VGetArrayPointer(y)) = x;
   void* mem = s_->mem.get();
@@ -182,7 +197,9 @@ AdvanceResult CvodePlant::advance(double t0, double t1, const Vector6<double>& t
       what = "non-finite state";
     sunrealtype tcur = t0;
     CVodeGetCurrentTime(mem, &tcur);
-    return fail(flag, what + " at t = " + std::to_string(tcur) + " s");
+    what += " at t = " + std::to_string(tcur) + " s";
+    if (!last_error_.empty()) what += " [" + last_error_ + "]";
+    return fail(flag, what);
   }
   if (std::abs(tret - t1) > 1e-12 * std::max(1.0, std::abs(t1)))
     return fail(flag, "CVode returned at t = " + std::to_string(tret) + " instead of the stop time");

@@ -56,6 +56,12 @@ class CvodePlant {
   /// state is non-finite or the attitude is at the gimbal-lock guard.
   int evalRhs(double t, const double* y, double* ydot);
 
+  /// CVODE's error handler (installed by the constructor): errors are kept for the failure
+  /// message, warnings counted.
+  void solverMessage(int error_code, const char* module, const char* function, const char* msg);
+  /// CVODE warnings since construction (e.g. "t + h = t").
+  long solverWarnings() const { return warnings_; }
+
  private:
   struct Sundials;  // the owned SUNDIALS objects
   int rhsWith(double t, const double* y, double* ydot, const Vector6<double>& tau,
@@ -70,6 +76,8 @@ class CvodePlant {
   bool gimbal_lock_ = false;    // set by the RHS
   bool non_finite_ = false;     // set by the RHS
   SolverStats stats_;
+  std::string last_error_;
+  long warnings_ = 0;
   std::unique_ptr<Sundials> s_;
 };
 

@@ -1,12 +1,13 @@
 #include "scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <initializer_list>
 #include <map>
 #include <memory>
-#include <algorithm>
 #include <regex>
 #include <sstream>
 #include <utility>
@@ -28,6 +29,54 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
+// Sane ranges of the fields with a physical meaning (docs/simulator.md, "Ranges").
+constexpr double kMaxDuration = 1e6;     // [s]
+constexpr double kMaxPeriod = 10;        // [s]
+constexpr double kMaxThrust = 1e6;       // [N, N m]
+constexpr double kMaxPosition = 1e6;     // [m]
+constexpr double kMaxAngle = 1e3;        // [rad]
+constexpr double kMaxSpeed = 1e2;        // [m/s, rad/s]
+constexpr double kMaxRate = 1e3;         // [rad/s] frequencies
+constexpr double kMaxForce = 1e6;        // [N, N m] disturbance amplitudes
+constexpr double kMaxMass = 1e6;         // [kg, kg m^2]
+constexpr double kMaxDamping = 1e7;      // [N s^2/m^2, N s/m, N m s^2, N m s]
+constexpr double kMaxNameLength = 200;   // characters of `name`
+/// Per element of eta: positions, then angles.
+constexpr std::array<double, 6> kEtaRange = {kMaxPosition, kMaxPosition, kMaxPosition,
+                                             kMaxAngle,    kMaxAngle,    kMaxAngle};
+constexpr std::array<double, 6> kSpeedRange = {kMaxSpeed, kMaxSpeed, kMaxSpeed,
+                                               kMaxSpeed, kMaxSpeed, kMaxSpeed};
+constexpr std::array<double, 6> kForceRange = {kMaxForce, kMaxForce, kMaxForce,
+                                               kMaxForce, kMaxForce, kMaxForce};
+constexpr std::array<double, 6> kRateRange = {kMaxRate, kMaxRate, kMaxRate,
+                                              kMaxRate, kMaxRate, kMaxRate};
+constexpr std::array<double, 6> kAngleRange = {kMaxAngle, kMaxAngle, kMaxAngle,
+                                               kMaxAngle, kMaxAngle, kMaxAngle};
+
+/// A message safe to print: control and non-ASCII bytes as \xNN, at most 300 characters
+/// (a fuzzed or binary file must not write raw bytes or megabytes to the terminal).
+std::string printable(const std::string& s) {
+  std::string out;
+  for (const char ch : s) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c >= 0x20 && c < 0x7f) {
+      out += ch;
+    } else {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02x", static_cast<unsigned>(c));
+      out += buf;
+    }
+    if (out.size() > 300) return out + "...";
+  }
+  return out;
+}
+
+std::string fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
 /// Where a value came from, for messages.
 struct Loc {
   int line = 1;
@@ -46,7 +95,7 @@ class Reader {
   explicit Reader(std::string file) : file_(std::move(file)) {}
 
   [[noreturn]] void fail(int line, const std::string& key, const std::string& msg) const {
-    throw ScenarioError(file_ + ":" + std::to_string(line) + ": key '" + key + "': " + msg);
+    throw ScenarioError(file_ + ":" + std::to_string(line) + ": key '" + printable(key) + "': " + printable(msg));
   }
   [[noreturn]] void fail(const Entry& e, const std::string& msg) const { fail(e.line, e.key, msg); }
 
@@ -59,9 +108,25 @@ class Reader {
     double value = 0;
     if (!parseNumber(s, value)) fail(line, key, "expected a number, got '" + s + "'");
     if (!std::isfinite(value)) fail(line, key, "must be finite, got '" + s + "'");
+    if (std::abs(value) > kMaxMagnitude)
+      fail(line, key, "absurd magnitude " + fmt(value) + " (limit " + fmt(kMaxMagnitude) + ")");
     return value;
   }
   double number(const Entry& e) const { return number(e.value, e.line, e.key); }
+
+  /// A number with |value| <= max_abs.
+  double bounded(const YAML::Node& n, int line, const std::string& key, double max_abs) const {
+    const double v = number(n, line, key);
+    if (std::abs(v) > max_abs) fail(line, key, "out of range: |value| must be <= " + fmt(max_abs));
+    return v;
+  }
+  double bounded(const Entry& e, double max_abs) const { return bounded(e.value, e.line, e.key, max_abs); }
+  /// A number in (0, max].
+  double positive(const Entry& e, double max) const {
+    const double v = positive(e);
+    if (v > max) fail(e, "out of range: must be <= " + fmt(max));
+    return v;
+  }
 
   double positive(const Entry& e) const {
     const double v = number(e);
@@ -76,11 +141,18 @@ class Reader {
 
   /// Six numbers: a list of 6, or (when allow_scalar) one number for every channel.
   /// `lines` receives the line of each element.
-  Vec6 vec6(const Entry& e, bool allow_scalar, std::array<int, 6>* lines = nullptr) const {
+  /// With `range`, element i must satisfy |v_i| <= (*range)[i].
+  Vec6 vec6(const Entry& e, bool allow_scalar, std::array<int, 6>* lines = nullptr,
+            const std::array<double, 6>* range = nullptr) const {
     Vec6 v;
     if (e.value.IsScalar() && allow_scalar) {
       v.setConstant(number(e));
       if (lines) lines->fill(e.line);
+      if (range)
+        for (std::size_t i = 0; i < 6; ++i)
+          if (std::abs(v(static_cast<int>(i))) > (*range)[i])
+            fail(e, "out of range: |value| must be <= " + fmt((*range)[i]) + " on channel " +
+                        std::to_string(i));
       return v;
     }
     if (!e.value.IsSequence())
@@ -90,7 +162,8 @@ class Reader {
     for (std::size_t i = 0; i < 6; ++i) {
       const YAML::Node item = e.value[i];
       const int line = lineOf(item);
-      v(static_cast<int>(i)) = number(item, line, e.key + "[" + std::to_string(i) + "]");
+      const std::string key = e.key + "[" + std::to_string(i) + "]";
+      v(static_cast<int>(i)) = range ? bounded(item, line, key, (*range)[i]) : number(item, line, key);
       if (lines) (*lines)[i] = line;
     }
     return v;
@@ -153,7 +226,9 @@ class Reader {
       out = v;
       return true;
     }
-    // Multiples of pi: [sign][coefficient][*]pi[/denominator].
+    // Multiples of pi: [sign][coefficient][*]pi[/denominator]. libstdc++'s std::regex
+    // recurses per character, so long strings never reach it (found by fuzzing).
+    if (s.size() > 64) return false;
     static const std::regex kPiRe(
         R"(^([+-])?\s*((?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?)?\s*\*?\s*pi\s*(?:/\s*((?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?))?$)");
     std::smatch m;
@@ -278,22 +353,22 @@ void readVehicle(const Reader& r, const Map& m, VehicleParams<double>& p, FieldM
   struct NumField {
     const char* key;
     double VehicleParams<double>::*member;
+    double max_abs;  ///< sane range; validate() checks the signs
   };
+  using V = VehicleParams<double>;
   static const NumField kNum[] = {
-      {"m0", &VehicleParams<double>::m0},       {"zG", &VehicleParams<double>::zG},
-      {"g", &VehicleParams<double>::g},         {"Ixx", &VehicleParams<double>::Ixx},
-      {"Iyy", &VehicleParams<double>::Iyy},     {"Izz", &VehicleParams<double>::Izz},
-      {"Ip", &VehicleParams<double>::Ip},       {"Iq", &VehicleParams<double>::Iq},
-      {"Ir", &VehicleParams<double>::Ir},       {"KQ", &VehicleParams<double>::KQ},
-      {"KT", &VehicleParams<double>::KT},       {"dt1", &VehicleParams<double>::dt1},
-      {"dt2", &VehicleParams<double>::dt2},     {"d1", &VehicleParams<double>::d1},
-      {"d2", &VehicleParams<double>::d2},       {"tau_max", &VehicleParams<double>::tau_max},
-      {"coriolis_factor", &VehicleParams<double>::coriolis_factor},
+      {"m0", &V::m0, kMaxMass},        {"zG", &V::zG, 100},          {"g", &V::g, 100},
+      {"Ixx", &V::Ixx, kMaxMass},      {"Iyy", &V::Iyy, kMaxMass},   {"Izz", &V::Izz, kMaxMass},
+      {"Ip", &V::Ip, kMaxMass},        {"Iq", &V::Iq, kMaxMass},     {"Ir", &V::Ir, kMaxMass},
+      {"KQ", &V::KQ, 1e3},             {"KT", &V::KT, 1e3},          {"dt1", &V::dt1, kMaxDamping},
+      {"dt2", &V::dt2, kMaxDamping},   {"d1", &V::d1, kMaxDamping},  {"d2", &V::d2, kMaxDamping},
+      {"tau_max", &V::tau_max, kMaxThrust},
+      {"coriolis_factor", &V::coriolis_factor, 10},
   };
   if (const Entry* e = m.find("preset")) r.choice(*e, {"table1"});
   for (const NumField& f : kNum) {
     if (const Entry* e = m.find(f.key)) {
-      p.*f.member = r.number(*e);
+      p.*f.member = r.bounded(*e, f.max_abs);
       fields.add(field_prefix + f.key, Loc{e->line, e->key});
     }
   }
@@ -319,21 +394,27 @@ Trajectory<double> readTrajectory(const Reader& r, const Entry& te) {
   const Entry& type = probe.require("type", te.line);
   Trajectory<double> tr;
   const int kind = r.choice(type, {"setpoint", "line", "helix", "planar_sine"});
-  auto num = [&](const Map& m, const char* key, double& out) {
-    if (const Entry* e = m.find(key)) out = r.number(*e);
+  auto num = [&](const Map& m, const char* key, double& out, double max_abs) {
+    if (const Entry* e = m.find(key)) out = r.bounded(*e, max_abs);
   };
   switch (kind) {
     case 0: {
       tr.type = TrajectoryType::kSetpoint;
       const Map m(r, te.value, te.key, te.line, {"type", "pose"});
-      tr.setpoint.pose = r.vec6(m.require("pose", te.line), false);
+      const Entry& pose = m.require("pose", te.line);
+      tr.setpoint.pose = r.vec6(pose, false, nullptr, &kEtaRange);
+      if (!(std::abs(std::cos(tr.setpoint.pose(4))) > 0.05))
+        r.fail(pose, "theta = pose[4]: |cos(theta)| must be > 0.05 (gimbal lock at +-90 deg)");
       break;
     }
     case 1: {
       tr.type = TrajectoryType::kStraightLine;
       const Map m(r, te.value, te.key, te.line, {"type", "start", "rate"});
-      tr.line.start = r.vec6(m.require("start", te.line), false);
-      tr.line.rate = r.vec6(m.require("rate", te.line), false);
+      const Entry& start = m.require("start", te.line);
+      tr.line.start = r.vec6(start, false, nullptr, &kEtaRange);
+      if (!(std::abs(std::cos(tr.line.start(4))) > 0.05))
+        r.fail(start, "theta = start[4]: |cos(theta)| must be > 0.05 (gimbal lock at +-90 deg)");
+      tr.line.rate = r.vec6(m.require("rate", te.line), false, nullptr, &kSpeedRange);
       break;
     }
     case 2: {
@@ -342,17 +423,20 @@ Trajectory<double> readTrajectory(const Reader& r, const Entry& te) {
                   {"type", "radius", "omega", "phase", "x_c", "y_c", "z0", "climb_rate", "phi",
                    "theta", "psi0", "psi_rate"});
       HelixParams<double>& h = tr.helix;
-      if (const Entry* e = m.find("radius")) h.radius = r.nonNegative(*e);
-      num(m, "omega", h.omega);
-      num(m, "phase", h.phase);
-      num(m, "x_c", h.x_c);
-      num(m, "y_c", h.y_c);
-      num(m, "z0", h.z0);
-      num(m, "climb_rate", h.climb_rate);
-      num(m, "phi", h.phi);
-      num(m, "theta", h.theta);
-      num(m, "psi0", h.psi0);
-      num(m, "psi_rate", h.psi_rate);
+      if (const Entry* e = m.find("radius")) {
+        h.radius = r.nonNegative(*e);
+        if (h.radius > kMaxPosition) r.fail(*e, "out of range: must be <= " + fmt(kMaxPosition));
+      }
+      num(m, "omega", h.omega, kMaxSpeed);
+      num(m, "phase", h.phase, kMaxAngle);
+      num(m, "x_c", h.x_c, kMaxPosition);
+      num(m, "y_c", h.y_c, kMaxPosition);
+      num(m, "z0", h.z0, kMaxPosition);
+      num(m, "climb_rate", h.climb_rate, kMaxSpeed);
+      num(m, "phi", h.phi, kMaxAngle);
+      num(m, "theta", h.theta, kMaxAngle);
+      num(m, "psi0", h.psi0, kMaxAngle);
+      num(m, "psi_rate", h.psi_rate, kMaxSpeed);
       if (const Entry* e = m.find("theta"); e && !(std::abs(std::cos(h.theta)) > 0.05))
         r.fail(*e, "|cos(theta)| must be > 0.05 (gimbal lock at +-90 deg)");
       break;
@@ -363,13 +447,13 @@ Trajectory<double> readTrajectory(const Reader& r, const Entry& te) {
                   {"type", "speed", "amplitude", "omega", "x0", "y0", "z0", "heading",
                    "psi_amplitude"});
       PlanarSineParams<double>& s = tr.sine;
-      num(m, "speed", s.speed);
-      num(m, "amplitude", s.amplitude);
-      num(m, "omega", s.omega);
-      num(m, "x0", s.x0);
-      num(m, "y0", s.y0);
-      num(m, "z0", s.z0);
-      num(m, "psi_amplitude", s.psi_amplitude);
+      num(m, "speed", s.speed, kMaxSpeed);
+      num(m, "amplitude", s.amplitude, kMaxPosition);
+      num(m, "omega", s.omega, kMaxSpeed);
+      num(m, "x0", s.x0, kMaxPosition);
+      num(m, "y0", s.y0, kMaxPosition);
+      num(m, "z0", s.z0, kMaxPosition);
+      num(m, "psi_amplitude", s.psi_amplitude, kMaxAngle);
       if (const Entry* e = m.find("heading"))
         s.heading = static_cast<SineHeading>(r.choice(*e, {"cosine", "tangent"}));
       if (s.heading == SineHeading::kTangent && !(s.speed > 0)) {
@@ -509,22 +593,24 @@ Scenario readDocument(const Reader& r, const YAML::Node& root) {
   const Map m(r, root, "", 1,
               {"name", "description", "duration", "control_period", "thrust_limit",
                "cos_theta_min", "initial_state", "disturbance", "trajectory", "vehicle",
-               "controller_model", "controllers", "solver"});
+               "controller_model", "controllers", "solver", "claims"});
   FieldMap shared;  // scenario-wide values as validate(ControllerParams) names them
 
   const Entry& name = m.require("name", 1);
   sc.name = r.string(name);
   static const std::regex kNameRe(R"(^[A-Za-z0-9_][A-Za-z0-9_.-]*$)");
+  if (static_cast<double>(sc.name.size()) > kMaxNameLength)
+    r.fail(name, "longer than " + fmt(kMaxNameLength) + " characters");
   if (!std::regex_match(sc.name, kNameRe))
     r.fail(name, "must be a folder name: letters, digits, '_', '-', '.', not starting with '.' or '-'");
   if (const Entry* e = m.find("description")) sc.description = r.string(*e);
 
   if (const Entry* e = m.find("control_period")) {
-    sc.control_period = r.positive(*e);
+    sc.control_period = r.positive(*e, kMaxPeriod);
     shared.add("period", Loc{e->line, e->key});
   }
   const Entry* dur = m.find("duration");
-  if (dur) sc.duration = r.positive(*dur);
+  if (dur) sc.duration = r.positive(*dur, kMaxDuration);
   {
     const double n = std::round(sc.duration / sc.control_period);
     if (std::abs(n * sc.control_period - sc.duration) > 1e-9 * std::max(1.0, sc.duration) || n < 1)
@@ -535,7 +621,7 @@ Scenario readDocument(const Reader& r, const YAML::Node& root) {
     sc.samples = static_cast<int>(n);
   }
   if (const Entry* e = m.find("thrust_limit")) {
-    sc.thrust_limit = r.positive(*e);
+    sc.thrust_limit = r.positive(*e, kMaxThrust);
     shared.add("tau_max", Loc{e->line, e->key});
   }
   if (const Entry* e = m.find("cos_theta_min")) {
@@ -546,18 +632,19 @@ Scenario readDocument(const Reader& r, const YAML::Node& root) {
   if (const Entry* e = m.find("initial_state")) {
     const Map is(r, e->value, e->key, e->line, {"eta", "nu"});
     if (const Entry* x = is.find("eta")) {
-      sc.eta0 = r.vec6(*x, false);
+      sc.eta0 = r.vec6(*x, false, nullptr, &kEtaRange);
       if (!(std::abs(std::cos(sc.eta0(4))) > sc.cos_theta_min))
         r.fail(*x, "theta is at the gimbal-lock guard");
     }
-    if (const Entry* x = is.find("nu")) sc.nu0 = r.vec6(*x, true);
+    if (const Entry* x = is.find("nu")) sc.nu0 = r.vec6(*x, true, nullptr, &kSpeedRange);
   }
 
   if (const Entry* e = m.find("disturbance")) {
     const Map d(r, e->value, e->key, e->line, {"amplitude", "omega", "phase"});
-    if (const Entry* x = d.find("amplitude")) sc.disturbance.amplitude = r.vec6(*x, true);
-    if (const Entry* x = d.find("omega")) sc.disturbance.omega = r.vec6(*x, true);
-    if (const Entry* x = d.find("phase")) sc.disturbance.phase = r.vec6(*x, true);
+    if (const Entry* x = d.find("amplitude"))
+      sc.disturbance.amplitude = r.vec6(*x, true, nullptr, &kForceRange);
+    if (const Entry* x = d.find("omega")) sc.disturbance.omega = r.vec6(*x, true, nullptr, &kRateRange);
+    if (const Entry* x = d.find("phase")) sc.disturbance.phase = r.vec6(*x, true, nullptr, &kAngleRange);
   }
 
   sc.trajectory = readTrajectory(r, m.require("trajectory", 1));
@@ -610,7 +697,22 @@ Scenario readDocument(const Reader& r, const YAML::Node& root) {
       sc.solver.atol = r.positive(*x);
       if (sc.solver.atol > 1e-1) r.fail(*x, "must be in (0, 0.1]");
     }
-    if (const Entry* x = s.find("max_steps")) sc.solver.max_steps = r.integer(*x, 1);
+    if (const Entry* x = s.find("max_steps")) {
+      sc.solver.max_steps = r.integer(*x, 1);
+      if (sc.solver.max_steps > 100000000) r.fail(*x, "out of range: must be <= 1e8");
+    }
+  }
+
+  if (const Entry* e = m.find("claims")) {
+    const Map c(r, e->value, e->key, e->line,
+                {"position_m", "angle_rad", "linear_velocity_mps", "angular_velocity_radps"});
+    const std::pair<const char*, double*> items[] = {
+        {"position_m", &sc.claims.position_m},
+        {"angle_rad", &sc.claims.angle_rad},
+        {"linear_velocity_mps", &sc.claims.linear_velocity_mps},
+        {"angular_velocity_radps", &sc.claims.angular_velocity_radps}};
+    for (const auto& [key, target] : items) *target = r.positive(c.require(key, e->line), kMaxPosition);
+    sc.has_claims = true;
   }
   return sc;
 }
@@ -620,22 +722,32 @@ Scenario readDocument(const Reader& r, const YAML::Node& root) {
 Scenario parseScenario(const std::string& yaml_text, const std::string& file) {
   const Reader r(file);
   YAML::Node root;
+  // Messages keep the "FILE:LINE: key 'K': message" form; problems of the whole document
+  // use the key '(document)'.
+  auto lineOf = [](const YAML::Mark& mark) { return std::to_string(std::max(mark.line, 0) + 1); };
   try {
     root = YAML::Load(yaml_text);
   } catch (const YAML::Exception& e) {
-    throw ScenarioError(file + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+    throw ScenarioError(file + ":" + lineOf(e.mark) + ": key '(document)': YAML syntax error: " + printable(e.msg));
+  } catch (const std::exception& e) {
+    throw ScenarioError(file + ":1: key '(document)': YAML reader failed: " + printable(e.what()));
   }
-  if (!root.IsDefined() || root.IsNull()) throw ScenarioError(file + ":1: the file is empty");
+  if (!root.IsDefined() || root.IsNull())
+    throw ScenarioError(file + ":1: key '(document)': the file is empty");
   try {
     return readDocument(r, root);
+  } catch (const ScenarioError&) {
+    throw;
   } catch (const YAML::Exception& e) {  // anything the explicit checks did not catch
-    throw ScenarioError(file + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+    throw ScenarioError(file + ":" + lineOf(e.mark) + ": key '(document)': " + printable(e.msg));
+  } catch (const std::exception& e) {
+    throw ScenarioError(file + ":1: key '(document)': " + printable(e.what()));
   }
 }
 
 Scenario loadScenario(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw ScenarioError(path + ": cannot open the file");
+  if (!in) throw ScenarioError(path + ":1: key '(document)': cannot open the file");
   std::ostringstream ss;
   ss << in.rdbuf();
   return parseScenario(ss.str(), path);

@@ -34,6 +34,15 @@ struct Disturbance {
   Vec6 evaluate(double t) const;
 };
 
+/// Error bounds a run must meet over the final window (summary `final_max`), e.g. the
+/// paper's claims for one scenario. Used by `uuvsim montecarlo` for the success rate.
+struct Claims {
+  double position_m = 0;              ///< largest single-axis position error [m]
+  double angle_rad = 0;               ///< largest single-axis angle error [rad]
+  double linear_velocity_mps = 0;     ///< largest single-axis linear velocity error [m/s]
+  double angular_velocity_radps = 0;  ///< largest single-axis angular velocity error [rad/s]
+};
+
 /// The four controllers in the order of the paper's tables.
 inline constexpr std::array<ControllerKind, 4> kAllControllers = {
     ControllerKind::kEdlismc, ControllerKind::kDlismc, ControllerKind::kPid,
@@ -56,6 +65,8 @@ struct Scenario {
   VehicleParams<double> plant;                     ///< the simulated vehicle
   std::array<ControllerParams<double>, 4> controllers;  ///< indexed by ControllerKind
   SolverOptions solver;
+  bool has_claims = false;  ///< a `claims:` block was given
+  Claims claims;
 
   const ControllerParams<double>& controller(ControllerKind kind) const {
     return controllers[static_cast<std::size_t>(kind)];
@@ -71,7 +82,12 @@ class ScenarioError : public std::runtime_error {
 /// Reads and validates a scenario file. Throws ScenarioError.
 Scenario loadScenario(const std::string& path);
 
-/// Same, from YAML text; `file` is only used in messages.
+/// Same, from YAML text; `file` is only used in messages. Every failure, including any
+/// exception of yaml-cpp, becomes a ScenarioError (the fuzz target checks this).
 Scenario parseScenario(const std::string& yaml_text, const std::string& file);
+
+/// Largest magnitude accepted for any number in a scenario file (gains included); fields
+/// with a physical meaning have tighter ranges (docs/simulator.md, "Ranges").
+inline constexpr double kMaxMagnitude = 1e12;
 
 }  // namespace uuvtrack::sim

@@ -1,5 +1,6 @@
 #include "simulation.hpp"
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -57,11 +58,11 @@ void failRun(RunResult& res, double t, const std::string& msg) {
 
 }  // namespace
 
-RunResult runScenario(const Scenario& sc, ControllerKind kind) {
+RunResult runScenario(const Scenario& sc, ControllerKind kind, const RunOptions& options) {
   RunResult res;
   res.scenario = sc.name;
   res.controller = controllerKindName(kind);
-  res.rows.reserve(static_cast<std::size_t>(sc.samples));
+  if (options.keep_rows) res.rows.reserve(static_cast<std::size_t>(sc.samples));
 
   Controller<double> ctrl(sc.controller(kind));
   CvodePlant plant(sc.plant, sc.disturbance, sc.solver, sc.cos_theta_min);
@@ -84,7 +85,9 @@ RunResult runScenario(const Scenario& sc, ControllerKind kind) {
     const Vec6 eta = x.head<6>();
     const Vec6 nu = x.tail<6>();
     const Reference<double> ref = sc.trajectory.evaluate(t);
-    const Vec6 tau = ctrl.update(t, eta, nu, ref);
+    Vec6 eta_m = eta, nu_m = nu;
+    if (options.measure) options.measure(t, eta_m, nu_m);
+    const Vec6 tau = ctrl.update(t, eta_m, nu_m, ref);
     const ControllerStatus<double>& st = ctrl.status();
 
     SampleRow row;
@@ -103,7 +106,16 @@ RunResult runScenario(const Scenario& sc, ControllerKind kind) {
     const Vec6 e = poseError(eta, ref.eta_d);
     const Vec6 e_nu = nu - Jinv(eta) * ref.eta_d_dot;
     row.e_nu = e_nu;
-    res.rows.push_back(row);
+    if (options.keep_rows) res.rows.push_back(row);
+    ++res.samples;
+    const double abs_cos = std::abs(std::cos(eta(4)));
+    res.min_abs_cos_theta = std::min(res.min_abs_cos_theta, abs_cos);
+    if (abs_cos < kCosThetaWarning && res.theta_warning_time < 0) {
+      res.theta_warning_time = t;
+      res.warnings.push_back("attitude near the Euler-angle singularity: theta = " + std::to_string(eta(4)) +
+                             " rad is within 10 deg of +-90 deg (|cos theta| = " + std::to_string(abs_cos) +
+                             ") at t = " + std::to_string(t) + " s");
+    }
 
     pos.add(t, e.head<3>(), final_start);
     ang.add(t, e.tail<3>(), final_start);
@@ -125,9 +137,12 @@ RunResult runScenario(const Scenario& sc, ControllerKind kind) {
       ++res.triggers[c];
     }
 
-    if (st.input_rejected) {
-      failRun(res, t, "the controller rejected its input at t = " + std::to_string(t) + " s");
-      break;
+    if (st.input_rejected && res.first_rejected_time < 0) {
+      // The controller holds its last valid command; the run goes on (the plant state is
+      // still finite, or the plant stops the run below).
+      res.first_rejected_time = t;
+      res.warnings.push_back("non-finite measurement at t = " + std::to_string(t) +
+                             " s: the controller rejected it and held its last valid command");
     }
     if (st.attitude == AttitudeStatus::kNearGimbalLock) {
       failRun(res, t, "attitude reached the controller's gimbal-lock guard at t = " + std::to_string(t) +
@@ -151,7 +166,7 @@ RunResult runScenario(const Scenario& sc, ControllerKind kind) {
   res.angle = ang.figure();
   res.linear_velocity = lin.figure();
   res.angular_velocity = angv.figure();
-  const double n = static_cast<double>(std::max<std::size_t>(res.rows.size(), 1));
+  const double n = static_cast<double>(std::max<std::size_t>(res.samples, 1));
   for (std::size_t c = 0; c < 6; ++c) {
     res.saturated_fraction[c] = saturated[c] / n;
     if (intervals[c] > 0) res.trigger_interval[c].mean = interval_sum[c] / intervals[c];
@@ -168,7 +183,7 @@ nlohmann::ordered_json summaryJson(const Scenario& sc, const RunResult& run) {
   if (!run.ok) j["failure"] = {{"time_s", run.failure_time}, {"message", run.failure_message}};
   j["duration_s"] = sc.duration;
   j["control_period_s"] = sc.control_period;
-  j["samples"] = run.rows.size();
+  j["samples"] = run.samples;
   ordered_json trig, intervals, sat;
   for (std::size_t c = 0; c < 6; ++c) {
     trig[kChannel[c]] = run.triggers[c];
@@ -201,6 +216,13 @@ nlohmann::ordered_json summaryJson(const Scenario& sc, const RunResult& run) {
   std::vector<double> nu(run.final_state.data() + 6, run.final_state.data() + 12);
   j["final_state"] = {{"t_s", run.final_time}, {"eta", eta}, {"nu", nu}};
   j["controller_rejected_samples"] = run.rejected_samples;
+  j["first_rejected_time_s"] = run.first_rejected_time < 0 ? ordered_json() : ordered_json(run.first_rejected_time);
+  j["attitude"] = {{"min_abs_cos_theta", run.min_abs_cos_theta},
+                   {"near_singularity", run.theta_warning_time >= 0},
+                   {"first_near_singularity_time_s", run.theta_warning_time < 0
+                                                          ? ordered_json()
+                                                          : ordered_json(run.theta_warning_time)}};
+  j["warnings"] = run.warnings;
   j["scenario_file"] = sc.file;
   return j;
 }
@@ -237,11 +259,34 @@ void writeRunFiles(const Scenario& sc, const RunResult& run, const fs::path& dir
   }
   std::ofstream js(dir / "summary.json");
   if (!js) throw std::runtime_error("cannot write " + (dir / "summary.json").string());
-  js << summaryJson(sc, run).dump(2) << '\n';
+  // replace: a scenario path that is not UTF-8 must not make the writer throw.
+  js << summaryJson(sc, run).dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << '\n';
   if (!js) throw std::runtime_error("error writing " + (dir / "summary.json").string());
 }
 
-fs::path writeRunAtomically(const Scenario& sc, const RunResult& run, const fs::path& out_root) {
+void writeFileAtomically(const fs::path& path, const std::string& content) {
+  static std::atomic<unsigned> counter{0};
+  const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
+  const fs::path tmp = dir / ("." + path.filename().string() + ".tmp." + std::to_string(::getpid()) +
+                              "." + std::to_string(counter++));
+  try {
+    {
+      std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+      if (!out) throw std::runtime_error("cannot write " + tmp.string());
+      out << content;
+      out.flush();
+      if (!out) throw std::runtime_error("error writing " + tmp.string());
+    }
+    fs::rename(tmp, path);
+  } catch (...) {
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    throw;
+  }
+}
+
+fs::path writeRunAtomically(const Scenario& sc, const RunResult& run, const fs::path& out_root,
+                            const BeforeCommitHook& before_commit) {
   const fs::path parent = out_root / sc.name;
   const fs::path final_dir = parent / run.controller;
   const std::string tag = std::to_string(::getpid());
@@ -251,12 +296,14 @@ fs::path writeRunAtomically(const Scenario& sc, const RunResult& run, const fs::
   fs::remove_all(tmp);
   try {
     writeRunFiles(sc, run, tmp);
+    if (before_commit) before_commit(tmp);
     if (fs::exists(final_dir)) fs::rename(final_dir, old);
     fs::rename(tmp, final_dir);
     fs::remove_all(old);
   } catch (...) {
     std::error_code ec;
     fs::remove_all(tmp, ec);
+    if (!fs::exists(final_dir, ec) && fs::exists(old, ec)) fs::rename(old, final_dir, ec);  // put it back
     throw;
   }
   return final_dir;

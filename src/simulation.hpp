@@ -3,7 +3,9 @@
 /// One closed-loop run: the controller sampled every T on the measured state, the CVODE
 /// plant in between with the sent thrust held. Metrics, CSV and summary.json. Host-only.
 #include <array>
+#include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -34,6 +36,21 @@ struct IntervalFigure {
   double min = 0, max = 0, mean = 0;  ///< [s]; 0 with fewer than two events
 };
 
+/// What the controller measures: called at every sample with the true state, it may change
+/// what the controller sees (measurement noise, injected faults). Errors and the logged
+/// state stay the true ones.
+using MeasurementHook = std::function<void(double t, Vec6& eta, Vec6& nu)>;
+
+/// Options of one run beyond the scenario.
+struct RunOptions {
+  MeasurementHook measure;  ///< empty: the controller sees the true state
+  bool keep_rows = true;    ///< false: only the figures (Monte-Carlo), no per-sample rows
+};
+
+/// |cos theta| below this (|theta| within 10 deg of +-90 deg) is reported as near the
+/// Euler-angle singularity [-]: cos(80 deg).
+inline constexpr double kCosThetaWarning = 0.17364817766693033;
+
 /// Result of one run. `ok` is false after a numerical failure (rows stop there).
 struct RunResult {
   std::string scenario;
@@ -50,14 +67,19 @@ struct RunResult {
   ErrorFigure position, angle, linear_velocity, angular_velocity;
   SolverStats solver;
   double wall_s = 0;   ///< wall time of the simulation loop (no file output) [s]
-  std::uint32_t rejected_samples = 0;
+  std::size_t samples = 0;             ///< control samples taken (= rows.size() with keep_rows)
+  std::uint32_t rejected_samples = 0;  ///< samples the controller rejected (non-finite input)
+  double first_rejected_time = -1;     ///< [s]; -1 when none
+  double min_abs_cos_theta = 1;        ///< smallest |cos theta| of the true state [-]
+  double theta_warning_time = -1;      ///< first t with |cos theta| < kCosThetaWarning [s]; -1 when none
+  std::vector<std::string> warnings;   ///< non-fatal events, one line each
 };
 
 /// The window of the final_max figures [s], as in the paper's convergence claims.
 inline constexpr double kFinalWindow = 20.0;
 
 /// Runs one controller on one scenario. Never throws for numerical failure (see ok).
-RunResult runScenario(const Scenario& scenario, ControllerKind kind);
+RunResult runScenario(const Scenario& scenario, ControllerKind kind, const RunOptions& options = {});
 
 /// summary.json content.
 nlohmann::ordered_json summaryJson(const Scenario& scenario, const RunResult& run);
@@ -65,12 +87,22 @@ nlohmann::ordered_json summaryJson(const Scenario& scenario, const RunResult& ru
 /// Writes timeseries.csv and summary.json into `dir` (created).
 void writeRunFiles(const Scenario& scenario, const RunResult& run, const std::filesystem::path& dir);
 
+/// Called with the temporary folder after both files are written, before the rename (tests
+/// inject failures here).
+using BeforeCommitHook = std::function<void(const std::filesystem::path& tmp)>;
+
 /// Writes into a temporary sibling of out_root/<scenario>/<controller> and renames it into
-/// place (replacing an older result). Returns the final folder.
+/// place (replacing an older result). Returns the final folder. On any failure the
+/// temporary folder is removed and an older result is left as it was.
 std::filesystem::path writeRunAtomically(const Scenario& scenario, const RunResult& run,
-                                         const std::filesystem::path& out_root);
+                                         const std::filesystem::path& out_root,
+                                         const BeforeCommitHook& before_commit = {});
 
 /// The CSV header (column names with units).
 std::string csvHeader();
+
+/// Writes `content` to a temporary sibling of `path` and renames it over `path`, so `path`
+/// is either absent, the old file or the complete new one. Throws std::runtime_error.
+void writeFileAtomically(const std::filesystem::path& path, const std::string& content);
 
 }  // namespace uuvtrack::sim

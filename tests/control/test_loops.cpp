@@ -57,10 +57,10 @@ ControllerParams<S> testParams(ControllerKind kind) {
 
 }  // namespace
 
-TEMPLATE_TEST_CASE("satVector() is eq. (16) per channel", "[control]", float, double) {
+TEMPLATE_TEST_CASE("vector sat() is eq. (16) per channel", "[control]", float, double) {
   using S = TestType;
   const Vector6<S> s = v6<S>(-3, -1, -0.25, 0, 0.999, 7);
-  const Vector6<S> out = satVector(s);
+  const Vector6<S> out = uuvtrack::sat(s);
   CHECK(out == v6<S>(-1, -1, -0.25, 0, 0.999, 1));
 }
 

@@ -1,8 +1,20 @@
 // No heap in update(): Eigen's runtime check plus a counting global operator new.
+//
+// Eigen reports a malloc while set_is_malloc_allowed(false) through eigen_assert, which
+// NDEBUG (Release) compiles out; the macro below counts such reports instead, in every
+// build type. Eigen allocates with std::malloc, not operator new, so both counters matter.
+#include <atomic>
+
+namespace {
+std::atomic<long> g_eigen_assert_failures{0};
+}
+#define eigen_assert(x)                        \
+  do {                                         \
+    if (!static_cast<bool>(x)) ++g_eigen_assert_failures; \
+  } while (false)
 #define EIGEN_RUNTIME_NO_MALLOC
 #include <catch2/catch.hpp>
 
-#include <atomic>
 #include <cstdlib>
 #include <new>
 
@@ -46,6 +58,7 @@ TEMPLATE_TEST_CASE("no heap allocation in any update()", "[control][trigger]", f
     Vector6<S> eta = Vector6<S>::Zero(), nu = Vector6<S>::Zero();
     Reference<S> ref;
     const long before = g_allocations.load();
+    const long eigen_before = g_eigen_assert_failures.load();
     Eigen::internal::set_is_malloc_allowed(false);
     for (int k = 0; k < 50; ++k) {
       const S t = S(k) * p.period;
@@ -64,11 +77,24 @@ TEMPLATE_TEST_CASE("no heap allocation in any update()", "[control][trigger]", f
     Eigen::internal::set_is_malloc_allowed(true);
     const long after = g_allocations.load();
     CHECK(after - before == 0);
+    CHECK(g_eigen_assert_failures.load() - eigen_before == 0);
     CHECK(c.status().rejected_samples == 1u);
   }
-  // The counter works: an allocation outside the guarded region is seen.
+  // Both counters work: an operator new and an Eigen heap matrix in a guarded region are seen.
+  static void* volatile sink = nullptr;
   const long before = g_allocations.load();
-  int* leak_check = new int(3);
+  const long eigen_before = g_eigen_assert_failures.load();
+  Eigen::internal::set_is_malloc_allowed(false);
+  void* raw = ::operator new(16);
+  sink = raw;
+  {
+    Eigen::VectorXd heap(8);
+    heap.setZero();
+    sink = heap.data();
+  }
+  Eigen::internal::set_is_malloc_allowed(true);
   CHECK(g_allocations.load() - before == 1);
-  delete leak_check;
+  CHECK(g_eigen_assert_failures.load() - eigen_before >= 1);
+  CHECK(sink != nullptr);
+  ::operator delete(raw);
 }

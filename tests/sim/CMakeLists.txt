@@ -1,7 +1,9 @@
 # Simulator tests (label `sim`, Catch2 tag [sim]): trajectories, scenario reader, CVODE
-# plant, closed-loop runs of both paper scenarios, the uuvsim command line.
+# plant, closed-loop runs of both paper scenarios, the uuvsim command line, the bad-input
+# table (tests/badinput/), numerical faults, Monte-Carlo determinism and merging.
 uuvtrack_add_test(NAME test_sim
   SOURCES test_trajectory.cpp test_plant.cpp test_scenario.cpp test_closed_loop.cpp test_cli.cpp
+          test_badinput.cpp test_faults.cpp test_montecarlo.cpp
   LABELS sim
   LIBS uuvsim_core)
 add_dependencies(test_sim uuvsim)

@@ -75,34 +75,14 @@ TEST_CASE("uuvsim: a bad field fails with file, line and key and writes nothing"
   CHECK(uuvsim(box.dir, "validate good.yaml", log) == 0);
 }
 
-TEST_CASE("uuvsim: more bad inputs", "[sim][cli]") {
-  Sandbox box("more");
-  struct Case {
-    const char* text;
-    const char* expect;
-  } cases[] = {
-      {"name: a\nduration: 2\ncontrol_period: 0.1\nthrust_limt: 200\ntrajectory: {type: setpoint, pose: [1, 0, 0, 0, 0, 0]}\n",
-       "c.yaml:4: key 'thrust_limt': unknown key"},
-      {"name: a\nduration: .inf\ncontrol_period: 0.1\ntrajectory: {type: setpoint, pose: [1, 0, 0, 0, 0, 0]}\n",
-       "c.yaml:2: key 'duration': must be finite"},
-      {"name: a\nduration: 2\ncontrol_period: {value: 0.1}\ntrajectory: {type: setpoint, pose: [1, 0, 0, 0, 0, 0]}\n",
-       "c.yaml:3: key 'control_period': expected a number"},
-      {"name: a\nduration: 2.05\ncontrol_period: 0.1\ntrajectory: {type: setpoint, pose: [1, 0, 0, 0, 0, 0]}\n",
-       "c.yaml:2: key 'duration': must be a whole number of control periods"},
-  };
-  for (const Case& c : cases) {
-    box.write("c.yaml", c.text);
-    std::string log;
-    const int rc = uuvsim(box.dir, "run c.yaml --out out", log);
-    INFO(log);
-    CHECK(rc != 0);
-    CHECK_THAT(log, Contains(c.expect));
-    CHECK_FALSE(fs::exists(box.dir / "out"));
-  }
+TEST_CASE("uuvsim: an unknown controller name is refused", "[sim][cli]") {
+  // Malformed scenario files: tests/badinput/ (tests/sim/test_badinput.cpp).
+  Sandbox box("ctrl");
   std::string log;
   box.write("good.yaml", kGood);
-  CHECK(uuvsim(box.dir, "run good.yaml --controller lqr --out out", log) != 0);
-  CHECK_THAT(log, Contains("lqr"));
+  CHECK(uuvsim(box.dir, "run good.yaml --controller lqr --out out", log) == 2);
+  CHECK_THAT(log, Contains("unknown controller 'lqr'"));
+  CHECK_FALSE(fs::exists(box.dir / "out"));
 }
 
 TEST_CASE("uuvsim: a run writes summary and CSV atomically", "[sim][cli]") {
@@ -155,4 +135,43 @@ TEST_CASE("uuvsim: a numerical failure keeps the CSV, marks the summary and exit
   int lines = 0;
   for (std::string l; std::getline(csv, l);) ++lines;
   CHECK(lines == 2);  // header + the sample at t = 0
+}
+
+TEST_CASE("uuvsim: a run killed at any moment leaves no complete-looking output", "[sim][cli][output]") {
+  // 50 000 samples (about 1 s of simulation, then a 37 MB CSV), killed with SIGKILL at
+  // several moments, during the simulation and during the writing. Invariant:
+  // out/long/pid is absent, or it is complete (the summary parses, the CSV has every row).
+  Sandbox box("kill");
+  box.write("long.yaml",
+            "name: long\nduration: 500\ncontrol_period: 0.01\n"
+            "trajectory: {type: setpoint, pose: [1, 0, 0, 0, 0, 0]}\n");
+  int absent = 0, complete = 0;
+  for (const char* delay : {"0.1", "0.3", "0.5", "0.7", "0.9", "1.1", "1.3", "1.6", "2.0", ""}) {
+    fs::remove_all(box.dir / "out");
+    std::string log;
+    if (*delay)
+      uuvsim(box.dir, std::string("run long.yaml -c pid --out out & p=$!; sleep ") + delay +
+                          "; kill -9 $p 2>/dev/null; wait $p", log);
+    else
+      uuvsim(box.dir, "run long.yaml -c pid --out out", log);  // not killed: must be complete
+    const fs::path d = box.dir / "out" / "long" / "pid";
+    INFO("killed after " << delay << " s");
+    if (!fs::exists(d)) {
+      CHECK(*delay);
+      ++absent;
+      continue;
+    }
+    std::ifstream js(d / "summary.json");
+    REQUIRE(js);
+    const nlohmann::json j = nlohmann::json::parse(js);
+    CHECK(j["samples"] == 50000);
+    std::ifstream csv(d / "timeseries.csv");
+    int lines = 0;
+    for (std::string l; std::getline(csv, l);) ++lines;
+    CHECK(lines == 50001);
+    ++complete;
+  }
+  INFO(absent << " kills before the rename, " << complete << " complete");
+  CHECK(absent >= 1);    // the 0.1 s kill lands in the simulation
+  CHECK(complete >= 1);  // the run that is not killed
 }

@@ -39,20 +39,25 @@ const Thresholds kPaperClaims[] = {
     {"scenario2", 0.05, 0.01, 0.2, 0.05, 0.20},
 };
 
-// WHAT THE CURRENT DEFAULT GAINS REACH (measured, then a margin of about 1.5x) for every
-// controller; these catch regressions until the gains are tuned to the paper's claims.
+// WHAT THE DEFAULT GAINS REACH for every controller (measured with
+// `uuvsim run scenarios/scenario1.yaml scenarios/scenario2.yaml`, then a margin): these catch
+// regressions well inside the paper's claims. EDLISMC's figures move by up to ~20 % with
+// tiny numerical changes (a trigger decision falls the other way, docs/tuning.md), so its
+// margin is wider than the time-triggered controllers'.
 struct Reached {
   const char* scenario;
   ControllerKind kind;
   Thresholds t;
 };
 const Reached kReached[] = {
-    {"scenario1", ControllerKind::kEdlismc, {"", 0.15, 0.025, 0.25, 0.05, 0.28}},
-    {"scenario1", ControllerKind::kDlismc, {"", 0.10, 0.005, 0.20, 0.003, 1.0}},
+    // measured S1 EDLISMC: 0.0136 m, 0.0034 rad, 0.029 m/s, 0.0097 rad/s, 13.8 % triggers
+    {"scenario1", ControllerKind::kEdlismc, {"", 0.025, 0.0045, 0.05, 0.015, 0.17}},
+    {"scenario1", ControllerKind::kDlismc, {"", 0.02, 0.004, 0.01, 0.008, 1.0}},
     {"scenario1", ControllerKind::kPid, {"", 0.08, 0.003, 0.02, 0.002, 1.0}},
     {"scenario1", ControllerKind::kDlpid, {"", 0.18, 0.002, 0.03, 0.0011, 1.0}},
-    {"scenario2", ControllerKind::kEdlismc, {"", 0.012, 0.50, 0.03, 0.90, 0.45}},
-    {"scenario2", ControllerKind::kDlismc, {"", 0.008, 0.50, 0.012, 0.90, 1.0}},
+    // measured S2 EDLISMC: 0.0153 m, 0.0028 rad, 0.027 m/s, 0.0082 rad/s, 12.8 % triggers
+    {"scenario2", ControllerKind::kEdlismc, {"", 0.03, 0.005, 0.05, 0.02, 0.17}},
+    {"scenario2", ControllerKind::kDlismc, {"", 0.02, 0.004, 0.01, 0.008, 1.0}},
     {"scenario2", ControllerKind::kPid, {"", 0.05, 0.004, 0.014, 0.0015, 1.0}},
     {"scenario2", ControllerKind::kDlpid, {"", 0.07, 0.002, 0.02, 0.001, 1.0}},
 };
@@ -103,9 +108,7 @@ std::vector<std::vector<std::string>> readCsv(const fs::path& file, std::vector<
 
 }  // namespace
 
-// [!mayfail]: reported, not failing the suite, until the lead's gain tuning meets the claims.
-// Remove the tag then.
-TEST_CASE("closed loop: EDLISMC meets the paper's claims", "[sim][closed_loop][paper][!mayfail]") {
+TEST_CASE("closed loop: EDLISMC meets the paper's claims", "[sim][closed_loop][paper]") {
   for (const Thresholds& t : kPaperClaims) checkAgainst(cachedRun(t.scenario, ControllerKind::kEdlismc), t);
 }
 

@@ -113,59 +113,11 @@ TEST_CASE("scenario overrides: presets, per-channel lists, vehicle and controlle
   CHECK(s.controller(ControllerKind::kDlismc).ismc.location.alpha2(2) != 9e5);  // default
 }
 
-TEST_CASE("scenario errors name the file, the line and the key", "[sim][scenario]") {
-  REQUIRE(errorOf(kBase) == "(no error)");
-  // A value out of range.
+TEST_CASE("scenario errors: a valid base text has none", "[sim][scenario]") {
+  // The malformed files and the line and key each error must name are one table:
+  // tests/badinput/cases.tsv, checked by tests/sim/test_badinput.cpp.
+  CHECK(errorOf(kBase) == "(no error)");
   CHECK(errorOf(replaceLine(kBase, 3, "control_period: 0")) == "bad.yaml:3: key 'control_period': must be > 0");
-  // Not a whole number of periods.
-  CHECK_THAT(errorOf(replaceLine(kBase, 3, "control_period: 0.3")),
-             StartsWith("bad.yaml:2: key 'duration': must be a whole number of control periods"));
-  // An unknown key (a typo).
-  CHECK_THAT(errorOf(replaceLine(kBase, 3, "contol_period: 0.1")),
-             StartsWith("bad.yaml:3: key 'contol_period': unknown key"));
-  // Non-finite values.
-  CHECK(errorOf(replaceLine(kBase, 2, "duration: .nan")) == "bad.yaml:2: key 'duration': must be finite, got '.nan'");
-  CHECK_THAT(errorOf(replaceLine(kBase, 6, "  pose: [0, 0, .inf, 0, 0, 0]")),
-             StartsWith("bad.yaml:6: key 'trajectory.pose[2]': must be finite"));
-  // Wrong types.
-  CHECK(errorOf(replaceLine(kBase, 3, "control_period: [0.1]")) ==
-        "bad.yaml:3: key 'control_period': expected a number");
-  CHECK(errorOf(replaceLine(kBase, 3, "control_period: fast")) ==
-        "bad.yaml:3: key 'control_period': expected a number, got 'fast'");
-  CHECK(errorOf(replaceLine(kBase, 6, "  pose: [0, 0, 0]")) ==
-        "bad.yaml:6: key 'trajectory.pose': expected 6 values, got 3");
-  CHECK_THAT(errorOf(replaceLine(kBase, 5, "  type: spiral")),
-             StartsWith("bad.yaml:5: key 'trajectory.type': 'spiral' is not one of"));
-  // A required key missing.
-  CHECK(errorOf(replaceLine(kBase, 1, "description: no name")) == "bad.yaml:1: key 'name': required key missing");
-  // Elements of a block list are located on their own line.
-  CHECK(errorOf(kBase + "disturbance:\n  amplitude:\n    - 1\n    - 2\n    - .inf\n    - 4\n    - 5\n    - 6\n") ==
-        "bad.yaml:11: key 'disturbance.amplitude[2]': must be finite, got '.inf'");
-  // validate(VehicleParams) mapped back to the YAML node.
-  CHECK(errorOf(kBase + "vehicle:\n  dt1: 148\n  m0: -1\n") == "bad.yaml:9: key 'vehicle.m0': must be > 0");
-  CHECK(errorOf(kBase + "controller_model:\n  zG: 10\n") ==
-        "bad.yaml:8: key 'controller_model.zG': too large: M must be positive definite");
-  // validate(ControllerParams) mapped back, with the channel.
-  CHECK(errorOf(kBase + "controllers:\n  edlismc:\n    location:\n      alpha1: [1, 1, 0, 1, 1, 1]\n") ==
-        "bad.yaml:10: key 'controllers.edlismc.location.alpha1[2]': must be > 0");
-  CHECK(errorOf(kBase + "controllers:\n  edlismc:\n    trigger: {sigma: 1.5}\n") ==
-        "bad.yaml:9: key 'controllers.edlismc.trigger.sigma[0]': must be in [0, 1)");
-  CHECK(errorOf(kBase + "controllers:\n  dlpid:\n    ki_speed:\n      - 1\n      - 1\n      - -3\n      - 1\n      - 1\n      - 1\n") ==
-        "bad.yaml:12: key 'controllers.dlpid.ki_speed[2]': must be >= 0");
-  CHECK_THAT(errorOf(kBase + "controllers:\n  pid: {preset: table2}\n"),
-             StartsWith("bad.yaml:8: key 'controllers.pid.preset': preset 'table2' exists only"));
-  CHECK_THAT(errorOf(kBase + "controllers:\n  lqr: {}\n"), StartsWith("bad.yaml:8: key 'controllers.lqr': unknown key"));
-  CHECK_THAT(errorOf(kBase + "controllers:\n  pid: {kp: 1, trigger: {xi: 1}}\n"),
-             StartsWith("bad.yaml:8: key 'controllers.pid.trigger': unknown key"));
-  // A key used twice.
-  CHECK_THAT(errorOf(kBase + "duration: 20\n"), StartsWith("bad.yaml:7: key 'duration': duplicate key"));
-  // Solver settings.
-  CHECK_THAT(errorOf(kBase + "solver: {method: rk4}\n"), StartsWith("bad.yaml:7: key 'solver.method': 'rk4'"));
-  CHECK(errorOf(kBase + "solver: {max_steps: 10.5}\n") == "bad.yaml:7: key 'solver.max_steps': must be an integer");
-  // Not a folder name.
-  CHECK_THAT(errorOf(replaceLine(kBase, 1, "name: ../x")), StartsWith("bad.yaml:1: key 'name': must be a folder name"));
-  // YAML syntax.
-  CHECK_THAT(errorOf(kBase + "vehicle: [1, 2\n"), StartsWith("bad.yaml:") && Contains("YAML syntax error"));
 }
 
 TEST_CASE("scenario numbers may be written as multiples of pi", "[sim][scenario]") {
@@ -174,6 +126,25 @@ TEST_CASE("scenario numbers may be written as multiples of pi", "[sim][scenario]
   CHECK(s.trajectory.setpoint.pose(3) == Approx(-kPi / 2).epsilon(1e-15));
   CHECK(s.trajectory.setpoint.pose(4) == Approx(kPi / 4).epsilon(1e-15));
   CHECK(s.trajectory.setpoint.pose(5) == Approx(2 * kPi).epsilon(1e-15));
-  CHECK_THAT(errorOf(replaceLine(kBase, 6, "  pose: [0, 0, 0, pi/0, 0, 0]")),
-             StartsWith("bad.yaml:6: key 'trajectory.pose[3]': expected a number"));
+}
+
+TEST_CASE("scenario claims: an optional block of four bounds", "[sim][scenario]") {
+  const Scenario s1 = loadScenario(kDir + "scenario1.yaml");
+  REQUIRE(s1.has_claims);
+  CHECK(s1.claims.position_m == 0.05);
+  CHECK(s1.claims.angle_rad == 0.005);
+  CHECK(s1.claims.linear_velocity_mps == 0.2);
+  CHECK(s1.claims.angular_velocity_radps == 0.02);
+  const Scenario s2 = loadScenario(kDir + "scenario2.yaml");
+  REQUIRE(s2.has_claims);
+  CHECK(s2.claims.angle_rad == 0.01);
+  CHECK(s2.claims.angular_velocity_radps == 0.05);
+  CHECK_FALSE(parseScenario(kBase, "x.yaml").has_claims);
+}
+
+TEST_CASE("scenario errors: messages never carry raw bytes", "[sim][scenario]") {
+  const std::string msg = errorOf(replaceLine(kBase, 3, std::string("control_period: \x01\x7f") + "\xc3\xa9"));
+  CHECK_THAT(msg, StartsWith("bad.yaml:3: key 'control_period': expected a number, got '\\x01\\x7f\\xc3\\xa9'"));
+  const std::string long_value(100000, '7');
+  CHECK(errorOf(replaceLine(kBase, 3, "control_period: " + long_value + "x")).size() < 400u);
 }

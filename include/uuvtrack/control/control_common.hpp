@@ -24,15 +24,6 @@ inline bool controlInputsValid(Scalar t, bool has_previous, Scalar t_previous,
          ref.eta_d_dot.allFinite() && ref.eta_d_ddot.allFinite();
 }
 
-/// Element-wise sat() of a 6-vector, eq. (16). (core/math.hpp's vector overload loses
-/// overload resolution to the scalar template for a plain Vector6, hence this helper.)
-template <class Scalar>
-inline Vector6<Scalar> satVector(const Vector6<Scalar>& s) {
-  Vector6<Scalar> out;
-  for (int i = 0; i < 6; ++i) out(i) = sat(s(i));
-  return out;
-}
-
 /// Clips every channel of tau_raw to [-tau_max, tau_max]; saturated[i] is set when
 /// |tau_raw_i| >= tau_max.
 template <class Scalar>

@@ -19,19 +19,20 @@ inline Vector6<Scalar> vec6(double translational, double rotational) {
 }
 }  // namespace detail
 
-/// A parameter set that works for every kind (first guess, to be tuned by the simulator
-/// work; docs/equations-control.md gives the reasoning). Every section is filled; `kind`
-/// selects which one runs.
+/// The default parameter set, tuned for the 0.1 s sampled loop (docs/tuning.md gives the
+/// reasoning, the search and the trade-off table). Every section is filled; `kind` selects
+/// which one runs. With it EDLISMC meets every error claim of Sec. 5.2 in both paper
+/// scenarios with at least 20 % margin while sending under 20 % of the time-triggered updates.
 ///
-/// Location loop: alpha2/alpha1 = 0.5 1/s (translation) and 1 1/s (rotation); inside the
-/// boundary layer the error poles are -alpha2/alpha1 and -eps, so eps = the same rate;
-/// boundary layer 1/alpha1 = 1 m and 0.2 rad.
-/// Speed loop: alpha2/alpha1 = 5 1/s on every channel (far below the sampled-loop limit of
-/// about 23 1/s translational, 100 1/s rotational, NOTES E-7); eps/alpha1 = 1 m/s^2 and
-/// 5 rad/s^2, above the disturbance per inertia (0.08 m/s^2, 0.9 rad/s^2) plus the trigger
-/// dead band per inertia (xi/M_jj = 0.08 m/s^2, 0.43 rad/s^2).
-/// Trigger: sigma = 0.01 (Table 2); xi = 10 N on forces (Table 2), 2 N m on moments (10 N m
-/// would allow 0.04 rad/s of rate error, NOTES E-3).
+/// Location loop (rates alpha2/alpha1 and eps in 1/s; 1/alpha1 = boundary layer width):
+/// translation K = 0.24, eps = 1.5, layer 0.53 m; rotation K = 1.7, eps = 2.3, layer 0.077 rad.
+/// Speed loop: translation K = 0.86 1/s, eps = 2.7 1/s, alpha1 = 2.6 (well below the
+/// zero-order-hold limit of about 20 1/s); rotation K = 44 1/s, eps = 2.1 1/s, alpha1 = 16:
+/// the rotational time constant I/d2 = 0.02 s is shorter than the period, so the sampled
+/// rate loop needs K + eps near d2/I = 50 1/s to move the rate most of the way in one sample
+/// (a continuous-time gain of 5 1/s left a +-200 N m yaw limit cycle in scenario 2).
+/// Trigger: sigma = 0.06; xi per channel, 4.2 / 4.2 / 2.1 N and 0.73 / 1.06 / 0.69 N m
+/// (Table 2's xi = 10 on the moments would allow 0.05 rad/s of rate error, NOTES E-3).
 /// PID and DLPID: the gains of NOTES E-5.
 template <class Scalar>
 inline ControllerParams<Scalar> defaultControllerParams(ControllerKind kind) {
@@ -40,14 +41,14 @@ inline ControllerParams<Scalar> defaultControllerParams(ControllerKind kind) {
   p.kind = kind;
   p.period = Scalar(0.1);
   p.tau_max = Scalar(200);
-  p.ismc.location.alpha1 = vec6<Scalar>(1.0, 5.0);
-  p.ismc.location.alpha2 = vec6<Scalar>(0.5, 5.0);
-  p.ismc.location.eps = vec6<Scalar>(0.5, 1.0);
-  p.ismc.speed.alpha1 = vec6<Scalar>(5.0, 2.0);
-  p.ismc.speed.alpha2 = vec6<Scalar>(25.0, 10.0);
-  p.ismc.speed.eps = vec6<Scalar>(5.0, 10.0);
-  p.trigger.sigma = vec6<Scalar>(0.01, 0.01);
-  p.trigger.xi = vec6<Scalar>(10.0, 2.0);
+  p.ismc.location.alpha1 = vec6<Scalar>(1.9, 13.0);
+  p.ismc.location.alpha2 = vec6<Scalar>(0.456, 22.1);
+  p.ismc.location.eps = vec6<Scalar>(1.5, 2.3);
+  p.ismc.speed.alpha1 = vec6<Scalar>(2.6, 16.0);
+  p.ismc.speed.alpha2 = vec6<Scalar>(2.236, 704.0);
+  p.ismc.speed.eps = vec6<Scalar>(2.7, 2.1);
+  p.trigger.sigma = vec6<Scalar>(0.06, 0.06);
+  p.trigger.xi = vec6<Scalar>(4.2, 4.2, 2.1, 0.73, 1.06, 0.69);
   p.trigger.min_interval = Scalar(0);
   p.pid.kp = vec6<Scalar>(1500.0, 1000.0);
   p.pid.ki = vec6<Scalar>(300.0, 600.0);

@@ -64,7 +64,7 @@ class LocationLoop {
     s_ = p_.alpha1.cwiseProduct(e_) + h;
     const Vec6 rate = p_.alpha2.cwiseQuotient(p_.alpha1);    // K = alpha2/alpha1 [1/s]
     const Vec6 reach = p_.eps.cwiseQuotient(p_.alpha1);      // eps/alpha1
-    const Vec6 sat_s = satVector(s_);
+    const Vec6 sat_s = sat(s_);
     eta_dot_star_ = ref.eta_d_dot - rate.cwiseProduct(e_) - reach.cwiseProduct(sat_s);
     const Mat6 Ji = Jinv(eta);
     nu_d_ = Ji * eta_dot_star_;

@@ -71,7 +71,7 @@ class SpeedLoop {
     s_ = p_.speed.alpha1.cwiseProduct(e_) + h;
     const Vec6 rate = p_.speed.alpha2.cwiseQuotient(p_.speed.alpha1);
     const Vec6 reach = p_.speed.eps.cwiseQuotient(p_.speed.alpha1);
-    nu_dot_star_ = nu_d_dot - rate.cwiseProduct(e_) - reach.cwiseProduct(satVector(s_));
+    nu_dot_star_ = nu_d_dot - rate.cwiseProduct(e_) - reach.cwiseProduct(sat(s_));
 
     Vec6 coupled_acc = nu_dot_star_;
     if (p_.coupling == CouplingAcceleration::kMeasured)

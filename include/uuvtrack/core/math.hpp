@@ -2,6 +2,7 @@
 /// \file
 /// Small scalar and vector helpers: sat(), Smtrx(), angle wrapping, finiteness.
 #include <cmath>
+#include <type_traits>
 
 #include "uuvtrack/core/types.hpp"
 
@@ -9,7 +10,7 @@ namespace uuvtrack {
 
 /// Boundary-layer saturation, eq. (16) of Ju et al. 2025:
 /// sat(s) = s for |s| <= 1, sign(s) otherwise.
-template <class Scalar>
+template <class Scalar, std::enable_if_t<std::is_arithmetic<Scalar>::value, int> = 0>
 inline Scalar sat(Scalar s) {
   if (s > Scalar(1)) return Scalar(1);
   if (s < Scalar(-1)) return Scalar(-1);

@@ -1,0 +1,17 @@
+# Benchmarks (Google Benchmark, Debian libbenchmark-dev). Built by the `bench` preset and
+# run by scripts/bench.sh; never part of the test command, never timed asserts in tests.
+find_package(benchmark REQUIRED)
+
+if(NOT TARGET uuvsim_core)
+  message(FATAL_ERROR "UUVTRACK_BUILD_BENCH needs UUVTRACK_BUILD_SIM=ON (the scenario benchmarks use src/)")
+endif()
+
+add_executable(uuvtrack_bench
+  alloc_counter.cpp
+  bench_controller.cpp
+  bench_model.cpp
+  bench_scenario.cpp)
+target_link_libraries(uuvtrack_bench PRIVATE
+  uuvsim_core uuvtrack::uuvtrack benchmark::benchmark benchmark::benchmark_main uuvtrack_warnings)
+target_compile_definitions(uuvtrack_bench PRIVATE
+  UUVTRACK_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")

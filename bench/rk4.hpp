@@ -1,0 +1,56 @@
+#pragma once
+/// \file
+/// A fixed-step classical Runge-Kutta (RK4) integrator over the simulator's own right-hand
+/// side (CvodePlant::derivative), and a bare closed loop (controller sampled every T, the
+/// plant advanced by any integrator, nothing logged) for comparing integrators.
+#include <vector>
+
+#include "plant.hpp"
+#include "scenario.hpp"
+#include "uuvtrack/control/controller.hpp"
+
+namespace uuvtrack::bench {
+
+struct Rk4Stats {
+  long steps = 0;
+  long rhs_evals = 0;
+};
+
+/// Integrates x over [t0, t1] in n equal RK4 steps with tau held.
+inline void rk4Advance(const sim::CvodePlant& plant, double t0, double t1, int n,
+                       const Vector6<double>& tau, sim::Vec12& x, Rk4Stats& stats) {
+  const double h = (t1 - t0) / n;
+  for (int i = 0; i < n; ++i) {
+    const double t = t0 + i * h;
+    const sim::Vec12 k1 = plant.derivative(t, x, tau);
+    const sim::Vec12 k2 = plant.derivative(t + 0.5 * h, x + (0.5 * h) * k1, tau);
+    const sim::Vec12 k3 = plant.derivative(t + 0.5 * h, x + (0.5 * h) * k2, tau);
+    const sim::Vec12 k4 = plant.derivative(t + h, x + h * k3, tau);
+    x += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+  }
+  stats.steps += n;
+  stats.rhs_evals += 4L * n;
+}
+
+/// The simulator's closed loop (same sample times, reference and controller as
+/// sim::runScenario) with `advance(t0, t1, tau, x)` moving the plant. Returns the final
+/// state; `sent` (optional) receives the thrust held in every period.
+template <class Advance>
+sim::Vec12 closedLoop(const sim::Scenario& sc, ControllerKind kind, Advance&& advance,
+                      std::vector<Vector6<double>>* sent = nullptr) {
+  Controller<double> ctrl(sc.controller(kind));
+  sim::Vec12 x;
+  x << sc.eta0, sc.nu0;
+  const double T = sc.control_period;
+  for (int k = 0; k < sc.samples; ++k) {
+    const double t = k * T;
+    const Vector6<double> eta = x.head<6>();
+    const Vector6<double> nu = x.tail<6>();
+    const Vector6<double> tau = ctrl.update(t, eta, nu, sc.trajectory.evaluate(t));
+    if (sent) sent->push_back(tau);
+    advance(t, (k + 1) * T, tau, x);
+  }
+  return x;
+}
+
+}  // namespace uuvtrack::bench

@@ -1,0 +1,265 @@
+#!/usr/bin/env python3
+"""Gain search and trigger/error trade-off for EDLISMC on the paper's two scenarios.
+
+Runs the uuvsim binary on copies of scenarios/scenario1.yaml and scenario2.yaml whose
+`controllers:` block is replaced by an `edlismc:` override. A parameter point is a small
+dict (rates per loop and per translational/rotational group, plus per-channel xi):
+
+    Kl_t, Kl_r    location alpha2/alpha1 [1/s]      el_t, el_r   location eps [1/s]
+    a1l_t, a1l_r  location alpha1 [-]
+    Ks_t, Ks_r    speed alpha2/alpha1 [1/s]         es_t, es_r   speed eps [1/s]
+    a1s_t, a1s_r  speed alpha1 [-]
+    sigma [-], xi [6 values, N and N m]
+
+Usage:
+    scripts/tune.py show POINT.json            evaluate one point on both scenarios
+    scripts/tune.py search --seed S --random N --local M [--margin 0.8] [--out BEST.json]
+    scripts/tune.py tradeoff POINT.json [--doc docs/tuning.md]
+                                               xi scaled x0.25 ... x3: triggers vs errors
+    scripts/tune.py defaults                   prints the library's default set as a point
+
+The objective of `search`: minimise the larger of the two scenarios' EDLISMC trigger totals,
+subject to every error claim met with final_max <= margin x claim.
+"""
+import argparse
+import json
+import math
+import os
+import random
+import shutil
+import subprocess
+import sys
+import tempfile
+from multiprocessing import Pool
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+SIM = os.environ.get("UUVSIM", os.path.join(ROOT, "build", "release", "apps", "uuvsim"))
+SCENARIOS = ("scenario1", "scenario2")
+# Sec. 5.2 of the paper, as final_max: position m, angle rad, linear m/s, angular rad/s.
+CLAIMS = {"scenario1": (0.05, 0.005, 0.2, 0.02), "scenario2": (0.05, 0.01, 0.2, 0.05)}
+ERROR_KEYS = ("position_m", "angle_rad", "linear_velocity_mps", "angular_velocity_radps")
+
+# The library's defaultControllerParams(kEdlismc), as a point (keep in step with
+# include/uuvtrack/control/controller_presets.hpp).
+DEFAULTS = dict(Kl_t=0.24, Kl_r=1.7, el_t=1.5, el_r=2.3, a1l_t=1.9, a1l_r=13.0,
+                Ks_t=0.86, Ks_r=44.0, es_t=2.7, es_r=2.1, a1s_t=2.6, a1s_r=16.0,
+                sigma=0.06, xi=[4.2, 4.2, 2.1, 0.73, 1.06, 0.69])
+
+
+def v6(t, r):
+    return f"[{t:.6g}, {t:.6g}, {t:.6g}, {r:.6g}, {r:.6g}, {r:.6g}]"
+
+
+def controllers_block(p):
+    xi = ", ".join(f"{x:.6g}" for x in p["xi"])
+    return "\n".join([
+        "controllers:",
+        "  edlismc:",
+        "    preset: default",
+        f"    location: {{alpha1: {v6(p['a1l_t'], p['a1l_r'])}, "
+        f"alpha2: {v6(p['a1l_t'] * p['Kl_t'], p['a1l_r'] * p['Kl_r'])}, "
+        f"eps: {v6(p['el_t'], p['el_r'])}}}",
+        f"    speed: {{alpha1: {v6(p['a1s_t'], p['a1s_r'])}, "
+        f"alpha2: {v6(p['a1s_t'] * p['Ks_t'], p['a1s_r'] * p['Ks_r'])}, "
+        f"eps: {v6(p['es_t'], p['es_r'])}}}",
+        f"    trigger: {{sigma: {p['sigma']:.6g}, xi: [{xi}]}}",
+    ])
+
+
+def scenario_with(scn, p):
+    """The scenario file's text with its controllers block replaced."""
+    lines = open(os.path.join(ROOT, "scenarios", scn + ".yaml")).read().split("\n")
+    out, skipping = [], False
+    for line in lines:
+        if line.startswith("controllers:"):
+            out.append(controllers_block(p))
+            skipping = True
+            continue
+        if skipping and (line.startswith(" ") or not line.strip()):
+            continue
+        skipping = False
+        out.append(line)
+    return "\n".join(out) + "\n"
+
+
+def run_one(job):
+    scn, p = job
+    d = tempfile.mkdtemp(prefix="uuvtune-")
+    try:
+        path = os.path.join(d, scn + ".yaml")
+        with open(path, "w") as f:
+            f.write(scenario_with(scn, p))
+        r = subprocess.run([SIM, "run", path, "--controller", "edlismc", "--out", d + "/o"],
+                           capture_output=True, text=True)
+        summary = os.path.join(d, "o", scn, "edlismc", "summary.json")
+        if not os.path.exists(summary):
+            sys.stderr.write(r.stderr[-400:])
+            return None
+        s = json.load(open(summary))
+        if s.get("status") != "ok":
+            return None
+        errors = tuple(s["errors"][k]["final_max"] for k in ERROR_KEYS)
+        return {"errors": errors, "triggers": s["triggers"], "total": sum(s["triggers"].values())}
+    finally:
+        shutil.rmtree(d, ignore_errors=True)
+
+
+def evaluate(pool, points):
+    jobs = [(scn, p) for p in points for scn in SCENARIOS]
+    res = pool.map(run_one, jobs)
+    out = []
+    for i in range(len(points)):
+        per = dict(zip(SCENARIOS, res[2 * i:2 * i + 2]))
+        if any(v is None for v in per.values()):
+            out.append((math.inf, math.inf, per))
+            continue
+        worst = max(max(e / c for e, c in zip(per[s]["errors"], CLAIMS[s])) for s in SCENARIOS)
+        out.append((worst, max(per[s]["total"] for s in SCENARIOS), per))
+    return out
+
+
+def describe(worst, total, per):
+    parts = [f"worst error/claim {worst:.2f}, max triggers {total}"]
+    for s, r in per.items():
+        if r:
+            parts.append(f"  {s}: {r['total']} ({100 * r['total'] / 6000:.1f} %) "
+                         f"errors {[round(e, 4) for e in r['errors']]} "
+                         f"per channel {list(r['triggers'].values())}")
+    return "\n".join(parts)
+
+
+def cost(worst, total, margin):
+    return total + (0 if worst <= margin else 2000 + 5000 * (worst - margin))
+
+
+def search(args):
+    rng = random.Random(args.seed)
+
+    def log_uniform(lo, hi):
+        return math.exp(rng.uniform(math.log(lo), math.log(hi)))
+
+    def sample():
+        p = dict(DEFAULTS)
+        p.update(Kl_t=log_uniform(0.2, 2), Kl_r=log_uniform(0.3, 5), el_t=log_uniform(0.1, 2),
+                 el_r=log_uniform(0.2, 5), a1l_t=log_uniform(0.3, 5), a1l_r=log_uniform(1, 30),
+                 Ks_t=log_uniform(1, 15), Ks_r=log_uniform(5, 50), es_t=log_uniform(0.5, 20),
+                 es_r=log_uniform(1, 50), a1s_t=log_uniform(0.5, 20), a1s_r=log_uniform(0.5, 20),
+                 sigma=rng.choice([0.0, 0.01, 0.02, 0.05]))
+        p["xi"] = [log_uniform(3, 25)] * 2 + [log_uniform(2, 25)] + [log_uniform(0.5, 5)] * 3
+        return p
+
+    rates = [k for k in DEFAULTS if k not in ("sigma", "xi")]
+
+    def perturb(p):
+        q = json.loads(json.dumps(p))
+        for _ in range(rng.randint(1, 3)):
+            k = rng.choice(rates + ["xi_uv", "xi_w", "xi_p", "xi_q", "xi_r", "sigma"])
+            f = math.exp(rng.gauss(0, 0.25))
+            if k == "xi_uv":
+                q["xi"][0] *= f
+                q["xi"][1] *= f
+            elif k.startswith("xi_"):
+                q["xi"]["wpqr".index(k[3]) + 2] *= f
+            elif k == "sigma":
+                q["sigma"] = min(0.2, max(0.0, q["sigma"] + rng.choice([-0.01, 0.01, 0.02])))
+            else:
+                q[k] *= f
+        return q
+
+    with Pool(2) as pool:
+        best = json.load(open(args.start)) if args.start else dict(DEFAULTS)
+        bw, bt, bper = evaluate(pool, [best])[0]
+        if args.random:
+            points = [sample() for _ in range(args.random)]
+            for p, (w, t, per) in zip(points, evaluate(pool, points)):
+                if cost(w, t, args.margin) < cost(bw, bt, args.margin):
+                    best, bw, bt, bper = p, w, t, per
+            print("after random search:\n" + describe(bw, bt, bper), flush=True)
+        for it in range(args.local):
+            cands = [perturb(best) for _ in range(4)]
+            for q, (w, t, per) in zip(cands, evaluate(pool, cands)):
+                if cost(w, t, args.margin) < cost(bw, bt, args.margin):
+                    best, bw, bt, bper = q, w, t, per
+                    print(f"local step {it}:\n" + describe(w, t, per), flush=True)
+    print(json.dumps(best))
+    if args.out:
+        json.dump(best, open(args.out, "w"), indent=1)
+
+
+def tradeoff(args):
+    base = json.load(open(args.point)) if args.point else dict(DEFAULTS)
+    scales = [0.25, 0.5, 0.75, 1.0, 1.5, 2.0, 3.0]
+    points = []
+    for f in scales:
+        q = json.loads(json.dumps(base))
+        q["xi"] = [x * f for x in q["xi"]]
+        points.append(q)
+    with Pool(2) as pool:
+        res = evaluate(pool, points)
+    rows = ["| xi scale | xi (u v w p q r) [N, N m] | scenario | EDLISMC triggers (of 6000) | "
+            "position [m] | angle [rad] | lin. velocity [m/s] | ang. velocity [rad/s] | claims met |",
+            "|---|---|---|---|---|---|---|---|---|"]
+    for f, q, (_, _, per) in zip(scales, points, res):
+        for s in SCENARIOS:
+            r = per[s]
+            xi = " ".join(f"{x:.3g}" for x in q["xi"])
+            if r is None:
+                rows.append(f"| {f} | {xi} | {s} | failed | | | | | no |")
+                continue
+            ok = all(e <= c for e, c in zip(r["errors"], CLAIMS[s]))
+            e = r["errors"]
+            rows.append(f"| {f}{' (default)' if f == 1.0 else ''} | {xi} | {s} | {r['total']} "
+                        f"({100 * r['total'] / 6000:.1f} %) | {e[0]:.4f} | {e[1]:.4f} | "
+                        f"{e[2]:.4f} | {e[3]:.4f} | {'yes' if ok else 'no'} |")
+    claims = ("Claims (final_max): scenario 1 " + ", ".join(map(str, CLAIMS["scenario1"])) +
+              "; scenario 2 " + ", ".join(map(str, CLAIMS["scenario2"])) +
+              " (position m, angle rad, linear m/s, angular rad/s).")
+    table = "\n".join(rows) + "\n\n" + claims + "\n"
+    print(table)
+    if args.doc:
+        text = open(args.doc).read()
+        begin, end = "<!-- tradeoff:begin -->", "<!-- tradeoff:end -->"
+        if begin not in text or end not in text:
+            sys.exit(f"{args.doc}: markers {begin} / {end} not found")
+        head, rest = text.split(begin, 1)
+        _, tail = rest.split(end, 1)
+        cmd = "Generated by `python3 scripts/tune.py tradeoff --doc docs/tuning.md`."
+        tmp = args.doc + ".tmp"
+        with open(tmp, "w") as f:
+            f.write(head + begin + "\n" + cmd + "\n\n" + table + end + tail)
+        os.replace(tmp, args.doc)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    a = sub.add_parser("show")
+    a.add_argument("point", nargs="?")
+    a = sub.add_parser("search")
+    a.add_argument("--seed", type=int, default=1)
+    a.add_argument("--random", type=int, default=60)
+    a.add_argument("--local", type=int, default=40)
+    a.add_argument("--margin", type=float, default=0.8)
+    a.add_argument("--start")
+    a.add_argument("--out")
+    a = sub.add_parser("tradeoff")
+    a.add_argument("point", nargs="?")
+    a.add_argument("--doc")
+    sub.add_parser("defaults")
+    args = ap.parse_args()
+    if not os.path.exists(SIM) and args.cmd != "defaults":
+        sys.exit(f"uuvsim not found at {SIM} (build the release preset or set UUVSIM)")
+    if args.cmd == "defaults":
+        print(json.dumps(DEFAULTS, indent=1))
+    elif args.cmd == "show":
+        p = json.load(open(args.point)) if args.point else dict(DEFAULTS)
+        with Pool(2) as pool:
+            print(describe(*evaluate(pool, [p])[0]))
+    elif args.cmd == "search":
+        search(args)
+    else:
+        tradeoff(args)
+
+
+if __name__ == "__main__":
+    main()

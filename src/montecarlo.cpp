@@ -1,0 +1,367 @@
+#include "montecarlo.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <set>
+#include <stdexcept>
+#include <thread>
+#include <utility>
+
+#include "simulation.hpp"
+#include "uuvtrack/control/controller.hpp"
+
+namespace uuvtrack::sim {
+
+using nlohmann::ordered_json;
+
+namespace {
+
+constexpr double kTwoPi = 6.283185307179586476925;
+constexpr const char* kKind = "uuvsim-montecarlo";
+constexpr int kVersion = 1;
+
+/// The four error figures, in this order everywhere.
+constexpr std::array<const char*, 4> kFigures = {"position_m", "angle_rad", "linear_velocity_mps",
+                                                 "angular_velocity_radps"};
+
+std::uint64_t mix(std::uint64_t z) {
+  z = (z ^ (z >> 30U)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27U)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31U);
+}
+
+ordered_json configJson(const Scenario& sc, const MonteCarloConfig& c) {
+  ordered_json j;
+  j["scenario"] = sc.name;
+  j["scenario_file"] = sc.file;
+  j["seed"] = c.seed;
+  j["runs"] = c.runs;
+  std::vector<std::string> names;
+  for (ControllerKind k : c.controllers) names.emplace_back(controllerKindName(k));
+  j["controllers"] = names;
+  j["duration_s"] = c.duration > 0 ? c.duration : sc.duration;
+  j["control_period_s"] = sc.control_period;
+  j["param_spread"] = c.param_spread;
+  j["disturbance_scale"] = {c.disturbance_min, c.disturbance_max};
+  j["noise_sigma_eta"] = c.noise_eta;
+  j["noise_sigma_nu"] = c.noise_nu;
+  j["offset_eta"] = c.offset_eta;
+  j["offset_nu"] = c.offset_nu;
+  if (sc.has_claims)
+    j["claims"] = {{kFigures[0], sc.claims.position_m},
+                   {kFigures[1], sc.claims.angle_rad},
+                   {kFigures[2], sc.claims.linear_velocity_mps},
+                   {kFigures[3], sc.claims.angular_velocity_radps}};
+  else
+    j["claims"] = nullptr;
+  return j;
+}
+
+ordered_json drawsJson(const RunDraws& d) {
+  return ordered_json{{"m0", d.m0},   {"Ixx", d.Ixx}, {"Iyy", d.Iyy},
+                      {"Izz", d.Izz}, {"dt1", d.dt1}, {"dt2", d.dt2},
+                      {"d1", d.d1},   {"d2", d.d2},   {"disturbance", d.disturbance},
+                      {"eta_offset", std::vector<double>(d.eta_offset.data(), d.eta_offset.data() + 6)},
+                      {"nu_offset", std::vector<double>(d.nu_offset.data(), d.nu_offset.data() + 6)}};
+}
+
+/// One (run, controller) result as a record.
+ordered_json recordJson(int run, ControllerKind kind, const RunDraws& draws, const RunResult& r,
+                        const Scenario& sc) {
+  ordered_json j;
+  j["run"] = run;
+  j["controller"] = controllerKindName(kind);
+  j["ok"] = r.ok;
+  const double figs[4] = {r.position.final_max, r.angle.final_max, r.linear_velocity.final_max,
+                          r.angular_velocity.final_max};
+  bool met = r.ok;
+  if (sc.has_claims) {
+    const double claims[4] = {sc.claims.position_m, sc.claims.angle_rad, sc.claims.linear_velocity_mps,
+                              sc.claims.angular_velocity_radps};
+    for (int i = 0; i < 4; ++i) met = met && figs[i] <= claims[i];
+  }
+  j["success"] = met;
+  if (!r.ok) j["failure"] = {{"time_s", r.failure_time}, {"message", r.failure_message}};
+  ordered_json fm;
+  ordered_json rms;
+  const double rmss[4] = {r.position.rms, r.angle.rms, r.linear_velocity.rms, r.angular_velocity.rms};
+  for (std::size_t i = 0; i < 4; ++i) {
+    fm[kFigures[i]] = figs[i];
+    rms[kFigures[i]] = rmss[i];
+  }
+  j["final_max"] = fm;
+  j["rms"] = rms;
+  int total = 0;
+  for (int n : r.triggers) total += n;
+  j["triggers"] = total;
+  j["rejected_samples"] = r.rejected_samples;
+  j["min_abs_cos_theta"] = r.min_abs_cos_theta;
+  j["draws"] = drawsJson(draws);
+  return j;
+}
+
+ordered_json stats(std::vector<double> v) {
+  if (v.empty()) return nullptr;
+  std::sort(v.begin(), v.end());
+  return ordered_json{{"p5", percentile(v, 5)},
+                      {"p50", percentile(v, 50)},
+                      {"p95", percentile(v, 95)},
+                      {"max", v.back()}};
+}
+
+void progressBar(std::size_t done, std::size_t total, double elapsed) {
+  constexpr int kWidth = 40;
+  const double f = total ? static_cast<double>(done) / static_cast<double>(total) : 1.0;
+  const int filled = static_cast<int>(f * kWidth);
+  std::string bar(static_cast<std::size_t>(filled), '#');
+  bar.resize(kWidth, '.');
+  const double eta = done ? elapsed * static_cast<double>(total - done) / static_cast<double>(done) : 0.0;
+  std::fprintf(stderr, "\r[%s] %zu/%zu runs, %.0f s elapsed, ~%.0f s left ", bar.c_str(), done, total,
+               elapsed, eta);
+  std::fflush(stderr);
+}
+
+}  // namespace
+
+// ------------------------------------------------------------------ random numbers
+
+std::uint64_t SplitMix64::next() {
+  state_ += 0x9e3779b97f4a7c15ULL;
+  return mix(state_);
+}
+
+double SplitMix64::uniform() { return static_cast<double>(next() >> 11U) * 0x1.0p-53; }
+
+double SplitMix64::uniform(double a, double b) { return a + (b - a) * uniform(); }
+
+double SplitMix64::normal() {
+  if (has_spare_) {
+    has_spare_ = false;
+    return spare_;
+  }
+  double u1 = uniform();
+  while (u1 <= 0) u1 = uniform();
+  const double u2 = uniform();
+  const double r = std::sqrt(-2.0 * std::log(u1));
+  spare_ = r * std::sin(kTwoPi * u2);
+  has_spare_ = true;
+  return r * std::cos(kTwoPi * u2);
+}
+
+SplitMix64 runGenerator(std::uint64_t seed, std::uint64_t run, std::uint64_t stream) {
+  return SplitMix64(mix(mix(mix(seed) ^ run) ^ (stream * 0x632be59bd9b4e019ULL)));
+}
+
+RunDraws drawRun(const MonteCarloConfig& c, int run) {
+  SplitMix64 g = runGenerator(c.seed, static_cast<std::uint64_t>(run), 0);
+  RunDraws d;
+  const double lo = 1 - c.param_spread, hi = 1 + c.param_spread;
+  for (double* f : {&d.m0, &d.Ixx, &d.Iyy, &d.Izz, &d.dt1, &d.dt2, &d.d1, &d.d2}) *f = g.uniform(lo, hi);
+  d.disturbance = std::exp(g.uniform(std::log(c.disturbance_min), std::log(c.disturbance_max)));
+  for (int i = 0; i < 6; ++i) {
+    const double a = c.offset_eta[i < 3 ? 0 : 1];
+    d.eta_offset(i) = g.uniform(-a, a);
+  }
+  for (int i = 0; i < 6; ++i) {
+    const double a = c.offset_nu[i < 3 ? 0 : 1];
+    d.nu_offset(i) = g.uniform(-a, a);
+  }
+  return d;
+}
+
+Scenario perturbedScenario(const Scenario& base, const MonteCarloConfig& c, const RunDraws& d) {
+  Scenario sc = base;
+  VehicleParams<double>& p = sc.plant;
+  p.m0 *= d.m0;
+  // The gyroscopic coefficients Ip, Iq, Ir are the inertias (Table 1): scaled with them.
+  p.Ixx *= d.Ixx;
+  p.Ip *= d.Ixx;
+  p.Iyy *= d.Iyy;
+  p.Iq *= d.Iyy;
+  p.Izz *= d.Izz;
+  p.Ir *= d.Izz;
+  p.dt1 *= d.dt1;
+  p.dt2 *= d.dt2;
+  p.d1 *= d.d1;
+  p.d2 *= d.d2;
+  sc.disturbance.amplitude *= d.disturbance;
+  sc.eta0 += d.eta_offset;
+  sc.nu0 += d.nu_offset;
+  if (c.duration > 0) {
+    sc.duration = c.duration;
+    sc.samples = static_cast<int>(std::lround(c.duration / sc.control_period));
+  }
+  return sc;
+}
+
+double percentile(const std::vector<double>& sorted, double p) {
+  if (sorted.empty()) return 0;
+  const double pos = p / 100.0 * static_cast<double>(sorted.size() - 1);
+  const auto lo = static_cast<std::size_t>(std::floor(pos));
+  const std::size_t hi = std::min(lo + 1, sorted.size() - 1);
+  const double frac = pos - static_cast<double>(lo);
+  return sorted[lo] + (sorted[hi] - sorted[lo]) * frac;
+}
+
+// ------------------------------------------------------------------ runs
+
+ordered_json runMonteCarlo(const Scenario& base, const MonteCarloConfig& c, const Shard& shard, int jobs,
+                           bool progress) {
+  if (shard.count < 1 || shard.index < 1 || shard.index > shard.count)
+    throw std::runtime_error("shard must be I/N with 1 <= I <= N");
+  struct Task {
+    int run;
+    std::size_t controller;  // index into c.controllers
+  };
+  std::vector<Task> tasks;
+  for (int i = shard.index - 1; i < c.runs; i += shard.count)
+    for (std::size_t k = 0; k < c.controllers.size(); ++k) tasks.push_back(Task{i, k});
+  std::vector<ordered_json> records(tasks.size());
+  std::atomic<std::size_t> next{0}, done{0};
+
+  auto worker = [&]() {
+    for (std::size_t t = next++; t < tasks.size(); t = next++) {
+      const Task& task = tasks[t];
+      const ControllerKind kind = c.controllers[task.controller];
+      const RunDraws draws = drawRun(c, task.run);
+      RunResult r;
+      try {
+        const Scenario sc = perturbedScenario(base, c, draws);
+        if (const ValidationResult v = validate(sc.plant); !v.ok)
+          throw std::runtime_error(std::string("perturbed plant invalid: ") + (v.field ? v.field : "?") + ": " +
+                                   (v.message ? v.message : ""));
+        SplitMix64 noise = runGenerator(c.seed, static_cast<std::uint64_t>(task.run),
+                                        1 + static_cast<std::uint64_t>(kind));
+        RunOptions opt;
+        opt.keep_rows = false;
+        opt.measure = [&noise, &c](double, Vec6& eta, Vec6& nu) {
+          for (int i = 0; i < 6; ++i) {
+            eta(i) += c.noise_eta[i < 3 ? 0 : 1] * noise.normal();
+            nu(i) += c.noise_nu[i < 3 ? 0 : 1] * noise.normal();
+          }
+        };
+        r = runScenario(sc, kind, opt);
+      } catch (const std::exception& e) {
+        r = RunResult{};
+        r.ok = false;
+        r.failure_message = e.what();
+      }
+      records[t] = recordJson(task.run, kind, draws, r, base);
+      ++done;
+    }
+  };
+
+  const auto wall0 = std::chrono::steady_clock::now();
+  const int n_threads = std::max(1, std::min<int>(jobs, static_cast<int>(std::max<std::size_t>(tasks.size(), 1))));
+  std::vector<std::thread> pool;
+  pool.reserve(static_cast<std::size_t>(n_threads));
+  for (int i = 0; i < n_threads; ++i) pool.emplace_back(worker);
+  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count(); };
+  if (progress) {
+    while (done.load() < tasks.size()) {
+      progressBar(done.load(), tasks.size(), elapsed());
+      std::this_thread::sleep_for(std::chrono::milliseconds(250));
+    }
+    progressBar(tasks.size(), tasks.size(), elapsed());
+    std::fputc('\n', stderr);
+  }
+  for (std::thread& th : pool) th.join();
+
+  ordered_json doc;
+  doc["kind"] = kKind;
+  doc["version"] = kVersion;
+  doc["config"] = configJson(base, c);
+  ordered_json recs = ordered_json::array();
+  for (ordered_json& r : records) recs.push_back(std::move(r));
+  doc["summary"] = summarizeMonteCarlo(doc["config"], recs);
+  doc["records"] = std::move(recs);
+  doc["info"] = {{"shards", {std::to_string(shard.index) + "/" + std::to_string(shard.count)}},
+                 {"jobs", n_threads},
+                 {"wall_s", elapsed()}};
+  return doc;
+}
+
+ordered_json summarizeMonteCarlo(const ordered_json& config, const ordered_json& records) {
+  // Records sorted by (run, controller order of the config) so the summary and the file do
+  // not depend on the slicing.
+  const int runs = config.at("runs").get<int>();
+  ordered_json summary;
+  std::set<int> covered;
+  for (const auto& r : records) covered.insert(r.at("run").get<int>());
+  summary["runs_covered"] = covered.size();
+  summary["complete"] = static_cast<int>(covered.size()) == runs;
+  ordered_json per;
+  for (const auto& name_j : config.at("controllers")) {
+    const std::string name = name_j.get<std::string>();
+    int n = 0, ok = 0, success = 0;
+    std::array<std::vector<double>, 4> figs;
+    std::vector<double> triggers;
+    for (const auto& r : records) {
+      if (r.at("controller").get<std::string>() != name) continue;
+      ++n;
+      if (r.at("success").get<bool>()) ++success;
+      if (!r.at("ok").get<bool>()) continue;
+      ++ok;
+      for (std::size_t i = 0; i < 4; ++i) figs[i].push_back(r.at("final_max").at(kFigures[i]).get<double>());
+      triggers.push_back(r.at("triggers").get<double>());
+    }
+    ordered_json s;
+    s["runs"] = n;
+    s["ok_runs"] = ok;
+    s["failed_runs"] = n - ok;
+    s["successes"] = success;
+    s["success_rate"] = n ? static_cast<double>(success) / n : 0.0;
+    ordered_json fm;
+    for (std::size_t i = 0; i < 4; ++i) fm[kFigures[i]] = stats(figs[i]);
+    s["final_max"] = fm;
+    s["triggers"] = stats(triggers);
+    per[name] = s;
+  }
+  summary["controllers"] = per;
+  return summary;
+}
+
+ordered_json mergeMonteCarlo(const std::vector<ordered_json>& docs) {
+  if (docs.empty()) throw std::runtime_error("nothing to merge");
+  const ordered_json& config = docs.front().at("config");
+  std::map<std::pair<int, std::size_t>, ordered_json> by_key;
+  std::map<std::string, std::size_t> order;
+  for (const auto& n : config.at("controllers")) order.emplace(n.get<std::string>(), order.size());
+  ordered_json shards = ordered_json::array();
+  double wall = 0;
+  for (std::size_t f = 0; f < docs.size(); ++f) {
+    const ordered_json& d = docs[f];
+    if (d.value("kind", "") != kKind || d.value("version", 0) != kVersion)
+      throw std::runtime_error("file " + std::to_string(f + 1) + " is not a uuvsim montecarlo summary");
+    if (d.at("config") != config)
+      throw std::runtime_error("file " + std::to_string(f + 1) +
+                               " has a different configuration (scenario, seed, runs, controllers or "
+                               "randomisation) than file 1");
+    for (const auto& r : d.at("records")) {
+      const auto key = std::make_pair(r.at("run").get<int>(), order.at(r.at("controller").get<std::string>()));
+      if (!by_key.emplace(key, r).second)
+        throw std::runtime_error("run " + std::to_string(key.first) + " (" + r.at("controller").get<std::string>() +
+                                 ") appears in more than one file: overlapping shards");
+    }
+    for (const auto& s : d.at("info").at("shards")) shards.push_back(s);
+    wall += d.at("info").value("wall_s", 0.0);
+  }
+  ordered_json recs = ordered_json::array();
+  for (auto& [key, r] : by_key) recs.push_back(std::move(r));
+  ordered_json doc;
+  doc["kind"] = kKind;
+  doc["version"] = kVersion;
+  doc["config"] = config;
+  doc["summary"] = summarizeMonteCarlo(config, recs);
+  doc["records"] = std::move(recs);
+  doc["info"] = {{"shards", shards}, {"jobs", nullptr}, {"wall_s", wall}};
+  return doc;
+}
+
+}  // namespace uuvtrack::sim

@@ -1,0 +1,7 @@
+name: bad
+duration: 10
+control_period: 0.1
+trajectory:
+  type: setpoint
+  pose: [0, 0, 0, 0, 0, 0]
+disturbance: {amplitude: [1, 1, 1e8, 1, 1, 1]}

@@ -1,0 +1,8 @@
+name: bad
+duration: 10
+control_period: 0.1
+trajectory:
+  type: setpoint
+  pose: [0, 0, 0, 0, 0, 0]
+initial_state:
+  eta: [2e6, 0, 0, 0, 0, 0]

@@ -1,0 +1,10 @@
+name: bad
+duration: 10
+control_period: 0.1
+trajectory:
+  type: setpoint
+  pose: [0, 0, 0, 0, 0, 0]
+controllers:
+  edlismc:
+    location:
+      alpha1: [1, 1, 0, 1, 1, 1]

@@ -1,0 +1,2 @@
+# a scenario file with nothing in it
+# (only comments)

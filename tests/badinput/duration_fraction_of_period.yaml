@@ -1,0 +1,6 @@
+name: bad
+duration: 2.05
+control_period: 0.1
+trajectory:
+  type: setpoint
+  pose: [0, 0, 0, 0, 0, 0]

@@ -1,0 +1,14 @@
+name: bad
+duration: 10
+control_period: 0.1
+trajectory:
+  type: setpoint
+  pose: [0, 0, 0, 0, 0, 0]
+disturbance:
+  amplitude:
+    - 1
+    - 2
+    - -.inf
+    - 4
+    - 5
+    - 6

@@ -1,0 +1,5 @@
+name: bad
+duration: 10
+control_period: 0.1
+trajectory:
+  type: setpoint

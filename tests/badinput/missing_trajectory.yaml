@@ -1,0 +1,3 @@
+name: bad
+duration: 10
+control_period: 0.1

@@ -1,0 +1,2 @@
+This is not a scenario file.
+It is a sentence about a vehicle.

@@ -1,0 +1,4 @@
+name: bad
+duration: 10
+trajectory:
+	type: setpoint

@@ -1,0 +1,108 @@
+// The bad-input table: every file in tests/badinput/ is a malformed scenario, and
+// tests/badinput/cases.tsv gives the line and key its error must name. Each one is checked
+// twice: through parseScenario (the library entry point) and through `uuvsim run` (exit 2,
+// the message on stderr, nothing written).
+#include <catch2/catch.hpp>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "scenario.hpp"
+
+namespace fs = std::filesystem;
+using Catch::Matchers::Contains;
+using Catch::Matchers::StartsWith;
+
+namespace {
+
+const fs::path kBadDir = fs::path(UUVTRACK_SOURCE_DIR) / "tests" / "badinput";
+
+struct Row {
+  std::string file, key, fragment;
+  int line = 0;
+};
+
+std::vector<Row> readTable() {
+  std::ifstream in(kBadDir / "cases.tsv");
+  std::vector<Row> rows;
+  for (std::string l; std::getline(in, l);) {
+    if (l.empty() || l[0] == '#') continue;
+    std::stringstream ss(l);
+    Row r;
+    std::string line;
+    std::getline(ss, r.file, '\t');
+    std::getline(ss, line, '\t');
+    std::getline(ss, r.key, '\t');
+    std::getline(ss, r.fragment);
+    r.line = std::stoi(line);
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+int shell(const std::string& cmd) {
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+}  // namespace
+
+TEST_CASE("bad input: the table covers every file in tests/badinput", "[sim][badinput]") {
+  const std::vector<Row> rows = readTable();
+  CHECK(rows.size() >= 20u);
+  std::set<std::string> listed, present;
+  for (const Row& r : rows) CHECK(listed.insert(r.file).second);  // no row twice
+  for (const auto& e : fs::directory_iterator(kBadDir))
+    if (e.path().extension() == ".yaml") present.insert(e.path().filename().string());
+  CHECK(listed == present);
+}
+
+TEST_CASE("bad input: parseScenario names the file, the line and the key", "[sim][badinput]") {
+  for (const Row& r : readTable()) {
+    const std::string prefix = r.file + ":" + std::to_string(r.line) + ": key '" + r.key + "': ";
+    std::string what = "(no error)";
+    try {
+      uuvtrack::sim::parseScenario(slurp(kBadDir / r.file), r.file);
+    } catch (const uuvtrack::sim::ScenarioError& e) {
+      what = e.what();
+    }
+    INFO(r.file << " -> " << what);
+    CHECK_THAT(what, StartsWith(prefix) && Contains(r.fragment));
+  }
+}
+
+TEST_CASE("bad input: uuvsim run exits 2 with the message and writes nothing", "[sim][badinput][cli]") {
+  const fs::path box = fs::temp_directory_path() / ("uuvsim_badinput_" + std::to_string(::getpid()));
+  fs::remove_all(box);
+  fs::create_directories(box);
+  for (const Row& r : readTable()) {
+    const fs::path out = box / "out";
+    const fs::path log = box / "log.txt";
+    // Run from tests/badinput with a relative name, so the message starts with it.
+    const std::string cmd = "cd '" + kBadDir.string() + "' && '" + UUVSIM_EXE + "' run '" + r.file +
+                            "' --out '" + out.string() + "' > '" + log.string() + "' 2>&1";
+    const int rc = shell(cmd);
+    const std::string text = slurp(log);
+    INFO(r.file << " -> rc " << rc << ": " << text);
+    CHECK(rc == 2);
+    CHECK_THAT(text, Contains(r.file + ":" + std::to_string(r.line) + ": key '" + r.key + "': ") &&
+                         Contains(r.fragment) && Contains("nothing was run"));
+    CHECK_FALSE(fs::exists(out));
+  }
+  fs::remove_all(box);
+}
