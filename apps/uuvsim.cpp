@@ -1,8 +1,8 @@
 // uuvsim: runs scenario files through the uuvtrack controllers and the CVODE plant.
 //   uuvsim run SCENARIO... [--controller edlismc|dlismc|pid|dlpid|all] [--out DIR]
 //   uuvsim validate SCENARIO...
-//   uuvsim montecarlo SCENARIO --runs N --seed S [--shard I/N] [--out FILE] [--controller ...] [--jobs J]
-//   uuvsim merge FILE... --out FILE
+//   uuvsim montecarlo SCENARIO --runs N --seed S [--shard I/N] [--out FILE] [--controller ...]
+//   [--jobs J] uuvsim merge FILE... --out FILE
 #include <unistd.h>
 
 #include <algorithm>
@@ -77,7 +77,8 @@ void printTables(const Scenario& sc, const std::vector<RunResult>& runs) {
 }
 
 /// Names (or "all") to kinds, without repeats; false after printing an error.
-bool parseControllers(const std::vector<std::string>& controllers, std::vector<ControllerKind>& kinds) {
+bool parseControllers(const std::vector<std::string>& controllers,
+                      std::vector<ControllerKind>& kinds) {
   for (const std::string& c : controllers) {
     std::vector<ControllerKind> add;
     if (c == "all") {
@@ -85,7 +86,8 @@ bool parseControllers(const std::vector<std::string>& controllers, std::vector<C
     } else {
       ControllerKind k{};
       if (!uuvtrack::controllerKindFromName(c.c_str(), k)) {
-        std::cerr << "uuvsim: unknown controller '" << c << "' (edlismc, dlismc, pid, dlpid, all)\n";
+        std::cerr << "uuvsim: unknown controller '" << c
+                  << "' (edlismc, dlismc, pid, dlpid, all)\n";
         return false;
       }
       add.push_back(k);
@@ -129,7 +131,8 @@ int runCommand(const std::vector<std::string>& files, const std::vector<std::str
     }
     printTables(sc, runs);
   }
-  std::printf("\nOutputs in %s/<scenario>/<controller>/{timeseries.csv,summary.json}\n", out.c_str());
+  std::printf("\nOutputs in %s/<scenario>/<controller>/{timeseries.csv,summary.json}\n",
+              out.c_str());
   return all_ok ? 0 : 1;
 }
 
@@ -165,9 +168,10 @@ void printMonteCarlo(const nlohmann::ordered_json& doc) {
               "rate", "position p50/p95 [m]", "angle p50/p95 [rad]", "lin.vel p50/p95 [m/s]",
               "ang.vel p50/p95 [rad/s]", "triggers p50");
   for (const auto& [name, s] : sum["controllers"].items()) {
-    std::printf("%-10s %8d %8d %8.1f%% ", name.c_str(), s["successes"].get<int>(), s["failed_runs"].get<int>(),
-                100.0 * s["success_rate"].get<double>());
-    for (const char* f : {"position_m", "angle_rad", "linear_velocity_mps", "angular_velocity_radps"}) {
+    std::printf("%-10s %8d %8d %8.1f%% ", name.c_str(), s["successes"].get<int>(),
+                s["failed_runs"].get<int>(), 100.0 * s["success_rate"].get<double>());
+    for (const char* f :
+         {"position_m", "angle_rad", "linear_velocity_mps", "angular_velocity_radps"}) {
       const auto& st = s["final_max"][f];
       if (st.is_null())
         std::printf(" %-24s", "-");
@@ -202,8 +206,8 @@ int monteCarloCommand(MonteCarloArgs& a) {
   if (a.duration > 0) {
     const double n = std::round(a.duration / sc.control_period);
     if (n < 1 || std::abs(n * sc.control_period - a.duration) > 1e-9 * a.duration) {
-      std::cerr << "uuvsim: --duration " << a.duration << " is not a whole number of control periods ("
-                << sc.control_period << " s)\n";
+      std::cerr << "uuvsim: --duration " << a.duration
+                << " is not a whole number of control periods (" << sc.control_period << " s)\n";
       return 2;
     }
     c.duration = a.duration;
@@ -224,7 +228,9 @@ int monteCarloCommand(MonteCarloArgs& a) {
   std::string out = a.out;
   if (out.empty())
     out = "out/" + sc.name + "/montecarlo" +
-          (shard.count == 1 ? std::string() : "-" + std::to_string(shard.index) + "of" + std::to_string(shard.count)) +
+          (shard.count == 1
+               ? std::string()
+               : "-" + std::to_string(shard.index) + "of" + std::to_string(shard.count)) +
           ".json";
   const nlohmann::ordered_json doc = runMonteCarlo(sc, c, shard, jobs, ::isatty(2) != 0);
   const std::filesystem::path path(out);
@@ -268,68 +274,102 @@ int mergeCommand(const std::vector<std::string>& files, const std::string& out) 
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  CLI::App app{"uuvsim: trajectory-tracking simulations of the uuvtrack controllers "
-               "(EDLISMC, DLISMC, PID, DLPID) on a CVODE-integrated 6-DoF UUV"};
+namespace {
+
+int uuvsimMain(int argc, char** argv) {
+  CLI::App app{
+      "uuvsim: trajectory-tracking simulations of the uuvtrack controllers "
+      "(EDLISMC, DLISMC, PID, DLPID) on a CVODE-integrated 6-DoF UUV"};
   app.require_subcommand(1);
 
   std::vector<std::string> run_files;
   std::vector<std::string> controllers{"all"};
   std::string out = "out";
-  CLI::App* run = app.add_subcommand("run", "Run scenarios, write DIR/<scenario>/<controller>/, print tables");
-  run->add_option("scenarios", run_files, "Scenario YAML files")->required()->check(CLI::ExistingFile);
-  run->add_option("--controller,-c", controllers, "edlismc, dlismc, pid, dlpid or all (repeatable, or comma separated)")
+  CLI::App* run =
+      app.add_subcommand("run", "Run scenarios, write DIR/<scenario>/<controller>/, print tables");
+  run->add_option("scenarios", run_files, "Scenario YAML files")
+      ->required()
+      ->check(CLI::ExistingFile);
+  run->add_option("--controller,-c", controllers,
+                  "edlismc, dlismc, pid, dlpid or all (repeatable, or comma separated)")
       ->delimiter(',')
       ->capture_default_str();
   run->add_option("--out,-o", out, "Output directory")->capture_default_str();
 
   std::vector<std::string> validate_files;
-  CLI::App* val = app.add_subcommand("validate", "Check scenario files (exit 0 when all are valid)");
-  val->add_option("scenarios", validate_files, "Scenario YAML files")->required()->check(CLI::ExistingFile);
+  CLI::App* val =
+      app.add_subcommand("validate", "Check scenario files (exit 0 when all are valid)");
+  val->add_option("scenarios", validate_files, "Scenario YAML files")
+      ->required()
+      ->check(CLI::ExistingFile);
 
   MonteCarloArgs mc;
   CLI::App* montecarlo = app.add_subcommand(
-      "montecarlo", "Robustness study: runs with the plant perturbed, scaled disturbances, measurement "
-                    "noise and random initial offsets; writes a summary JSON with per-run records");
-  montecarlo->add_option("scenario", mc.scenario, "Scenario YAML file")->required()->check(CLI::ExistingFile);
-  montecarlo->add_option("--runs,-n", mc.runs, "Number of runs (indices 0..N-1)")->capture_default_str()
+      "montecarlo",
+      "Robustness study: runs with the plant perturbed, scaled disturbances, measurement "
+      "noise and random initial offsets; writes a summary JSON with per-run records");
+  montecarlo->add_option("scenario", mc.scenario, "Scenario YAML file")
+      ->required()
+      ->check(CLI::ExistingFile);
+  montecarlo->add_option("--runs,-n", mc.runs, "Number of runs (indices 0..N-1)")
+      ->capture_default_str()
       ->check(CLI::Range(1, 100000000));
-  montecarlo->add_option("--seed,-s", mc.seed, "Seed; run i draws from generators seeded by (seed, i) only")
+  montecarlo
+      ->add_option("--seed,-s", mc.seed,
+                   "Seed; run i draws from generators seeded by (seed, i) only")
       ->capture_default_str();
-  montecarlo->add_option("--shard", mc.shard, "Run the I-th of N disjoint slices (i % N == I-1), 1 <= I <= N")
+  montecarlo
+      ->add_option("--shard", mc.shard,
+                   "Run the I-th of N disjoint slices (i % N == I-1), 1 <= I <= N")
       ->capture_default_str();
-  montecarlo->add_option("--out,-o", mc.out, "Summary JSON (default out/<scenario>/montecarlo[-IofN].json)");
+  montecarlo->add_option("--out,-o", mc.out,
+                         "Summary JSON (default out/<scenario>/montecarlo[-IofN].json)");
   montecarlo->add_option("--controller,-c", mc.controllers, "edlismc, dlismc, pid, dlpid or all")
       ->delimiter(',')
       ->capture_default_str();
   montecarlo->add_option("--jobs,-j", mc.jobs, "Threads (default: hardware concurrency)");
-  montecarlo->add_option("--duration", mc.duration, "Override the scenario's duration [s] (whole periods)");
-  montecarlo->add_option("--param-spread", mc.config.param_spread,
-                         "Plant mass, inertias, dampings x U[1-s, 1+s] against the controllers' model")
+  montecarlo->add_option("--duration", mc.duration,
+                         "Override the scenario's duration [s] (whole periods)");
+  montecarlo
+      ->add_option("--param-spread", mc.config.param_spread,
+                   "Plant mass, inertias, dampings x U[1-s, 1+s] against the controllers' model")
       ->capture_default_str();
-  montecarlo->add_option("--disturbance-min", mc.config.disturbance_min, "Disturbance factor, log-uniform: min")
+  montecarlo
+      ->add_option("--disturbance-min", mc.config.disturbance_min,
+                   "Disturbance factor, log-uniform: min")
       ->capture_default_str();
-  montecarlo->add_option("--disturbance-max", mc.config.disturbance_max, "Disturbance factor, log-uniform: max")
+  montecarlo
+      ->add_option("--disturbance-max", mc.config.disturbance_max,
+                   "Disturbance factor, log-uniform: max")
       ->capture_default_str();
-  montecarlo->add_option("--noise-eta", mc.config.noise_eta, "Measurement noise sigma: position [m], angle [rad]")
+  montecarlo
+      ->add_option("--noise-eta", mc.config.noise_eta,
+                   "Measurement noise sigma: position [m], angle [rad]")
       ->delimiter(',')
       ->capture_default_str();
-  montecarlo->add_option("--noise-nu", mc.config.noise_nu,
-                         "Measurement noise sigma: linear [m/s], angular [rad/s]")
+  montecarlo
+      ->add_option("--noise-nu", mc.config.noise_nu,
+                   "Measurement noise sigma: linear [m/s], angular [rad/s]")
       ->delimiter(',')
       ->capture_default_str();
-  montecarlo->add_option("--offset-eta", mc.config.offset_eta, "Initial offset eta(0) += U[-a, a]: position [m], angle [rad]")
+  montecarlo
+      ->add_option("--offset-eta", mc.config.offset_eta,
+                   "Initial offset eta(0) += U[-a, a]: position [m], angle [rad]")
       ->delimiter(',')
       ->capture_default_str();
-  montecarlo->add_option("--offset-nu", mc.config.offset_nu,
-                         "Initial offset nu(0) += U[-a, a]: linear [m/s], angular [rad/s]")
+  montecarlo
+      ->add_option("--offset-nu", mc.config.offset_nu,
+                   "Initial offset nu(0) += U[-a, a]: linear [m/s], angular [rad/s]")
       ->delimiter(',')
       ->capture_default_str();
 
   std::vector<std::string> merge_files;
   std::string merge_out;
-  CLI::App* merge = app.add_subcommand("merge", "Combine montecarlo shard summaries into one (exact)");
-  merge->add_option("files", merge_files, "Shard summary JSON files")->required()->check(CLI::ExistingFile);
+  CLI::App* merge =
+      app.add_subcommand("merge", "Combine montecarlo shard summaries into one (exact)");
+  merge->add_option("files", merge_files, "Shard summary JSON files")
+      ->required()
+      ->check(CLI::ExistingFile);
   merge->add_option("--out,-o", merge_out, "Merged summary JSON")->required();
 
   CLI11_PARSE(app, argc, argv);
@@ -348,4 +388,18 @@ int main(int argc, char** argv) {
     std::cerr << "uuvsim: " << e.what() << '\n';
     return 3;
   }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Nothing escapes main: CLI11's own set-up and the error printing can throw too.
+  try {
+    return uuvsimMain(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "uuvsim: %s\n", e.what());
+  } catch (...) {
+    std::fprintf(stderr, "uuvsim: unknown error\n");
+  }
+  return 3;
 }

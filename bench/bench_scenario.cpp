@@ -45,8 +45,11 @@ struct Reference12 {
 };
 
 sim::Vec12 replayCvode(const sim::Scenario& sc, const sim::SolverOptions& o,
-                       const std::vector<Vector6<double>>& tau, sim::SolverStats* stats = nullptr) {
+                       const std::vector<Vector6<double>>& tau, sim::SolverStats* stats = nullptr,
+                       const sim::RestartOptions& restart = sim::RestartOptions{},
+                       long* reinits = nullptr) {
   sim::CvodePlant plant(sc.plant, sc.disturbance, o, sc.cos_theta_min);
+  plant.setRestartOptions(restart);
   sim::Vec12 x;
   x << sc.eta0, sc.nu0;
   const double T = sc.control_period;
@@ -55,6 +58,7 @@ sim::Vec12 replayCvode(const sim::Scenario& sc, const sim::SolverOptions& o,
     plant.advance(t0, static_cast<double>(k + 1) * T, tau[k], x);
   }
   if (stats) *stats = plant.stats();
+  if (reinits) *reinits = plant.reinits();
   return x;
 }
 
@@ -262,6 +266,30 @@ void BM_ReplayCvodeOptions(benchmark::State& state, const char* name, sim::Solve
   state.counters["error"] = maxAbsDiff(x, ref.final_state);
 }
 
+/// The default replay with one restart setting changed: what each of the CVODE fixes of
+/// src/plant.cpp (no re-init when nothing changed, the previous first step reused, a
+/// lower maximum order) does to steps, RHS evaluations, time and error.
+void BM_ReplayCvodeRestart(benchmark::State& state, const char* name, bool skip, bool reuse,
+                           int max_order) {
+  const sim::Scenario& sc = scenario(name);
+  const Reference12& ref = reference(name);
+  sim::RestartOptions r;
+  r.skip_unchanged = skip;
+  r.reuse_init_step = reuse;
+  r.max_order = max_order;
+  sim::SolverStats stats;
+  long reinits = 0;
+  sim::Vec12 x;
+  for (auto _ : state) {
+    x = replayCvode(sc, sc.solver, ref.tau, &stats, r, &reinits);
+    benchmark::DoNotOptimize(x.data());
+  }
+  state.counters["steps"] = static_cast<double>(stats.steps);
+  state.counters["rhs_evals"] = static_cast<double>(stats.rhs_evals);
+  state.counters["reinits"] = static_cast<double>(reinits);
+  state.counters["error"] = maxAbsDiff(x, ref.final_state);
+}
+
 /// Independent runs, one per thread: items_per_second is runs per second over all threads.
 void BM_BatchCvode(benchmark::State& state) {
   const sim::Scenario& sc = scenario("scenario1");
@@ -332,6 +360,26 @@ BENCHMARK_CAPTURE(BM_ReplayCvodeOptions, scenario1_adams_1e-7, "scenario1", sim:
 BENCHMARK_CAPTURE(BM_ReplayCvodeOptions, scenario1_bdf_1e-8, "scenario1", sim::SolverMethod::kBdf, 1e-8, 1e-9)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ReplayCvodeOptions, scenario1_bdf_1e-6, "scenario1", sim::SolverMethod::kBdf, 1e-6, 1e-7)
+    ->Unit(benchmark::kMillisecond);
+
+// (skip re-init when unchanged, reuse the first step, max order; 0 = CVODE's 12)
+BENCHMARK_CAPTURE(BM_ReplayCvodeRestart, scenario1_reinit_every_sample, "scenario1", false, false, 0)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ReplayCvodeRestart, scenario1_skip_unchanged, "scenario1", true, false, 0)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ReplayCvodeRestart, scenario1_reuse_init_step, "scenario1", false, true, 0)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ReplayCvodeRestart, scenario1_skip_reuse, "scenario1", true, true, 0)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ReplayCvodeRestart, scenario1_skip_reuse_maxord3, "scenario1", true, true, 3)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ReplayCvodeRestart, scenario1_skip_reuse_maxord4, "scenario1", true, true, 4)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ReplayCvodeRestart, scenario1_skip_reuse_maxord5, "scenario1", true, true, 5)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ReplayCvodeRestart, scenario1_skip_reuse_maxord6, "scenario1", true, true, 6)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ReplayCvodeRestart, scenario1_skip_reuse_maxord8, "scenario1", true, true, 8)
     ->Unit(benchmark::kMillisecond);
 
 BENCHMARK(BM_BatchCvode)->Threads(1)->Threads(2)->UseRealTime()->Unit(benchmark::kMillisecond);

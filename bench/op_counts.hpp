@@ -17,14 +17,15 @@ struct OpCount {
 };
 
 // Building blocks (docs/performance.md, "Operation counts"):
-//   Rzyx 20 flop 6 trig; Tzyx 5 flop 4 trig; TzyxInv 2 flop 4 trig; J 25/10; Jinv 22/10;
-//   etaDot 55/10; JinvDot 78/10; poseError 18/0; 6x6 mat-vec 66; Model::bias 81/3;
-//   Cholesky solve with M 72.
-inline constexpr OpCount kLocationLoop{527, 30};        // compute + commit
+//   eulerTrig 0 flop 6 trig (3 sin/cos pairs); from it Rzyx 20, Tzyx 5, TzyxInv 2, J 25,
+//   Jinv 22, etaDot 55, JinvDot 78, Model::restoring 5 flop and no trig; the angle forms
+//   add the 6 trig of eulerTrig (Tzyx, TzyxInv, restoring: 4, 4, 3). poseError 18/0;
+//   6x6 mat-vec 66; 3x3 mat-vec 15; Model::bias 81/3; solveM = M^-1 x, one 6x6 mat-vec 66.
+inline constexpr OpCount kLocationLoop{292, 6};         // compute + commit
 inline constexpr OpCount kSpeedLoop{252, 3};            // compute + commit
 inline constexpr OpCount kGate{48, 0};                  // update, 6 channels
-inline constexpr OpCount kModelAccelerations{168, 3};
-inline constexpr OpCount kPlantRhs{241, 19};            // CvodePlant::evalRhs
+inline constexpr OpCount kModelAccelerations{162, 3};
+inline constexpr OpCount kPlantRhs{235, 12};            // CvodePlant::evalRhs
 inline constexpr OpCount kPlantRhsSharedTrig{235, 6};   // + 12 trig per control period
 
 inline OpCount controllerOps(ControllerKind kind) {
@@ -34,9 +35,9 @@ inline OpCount controllerOps(ControllerKind kind) {
       // + cos(theta) of the gimbal-lock check in Controller::update
       return {kLocationLoop.flop + kSpeedLoop.flop + kGate.flop, kLocationLoop.trig + kSpeedLoop.trig + 1};
     case ControllerKind::kPid:
-      return {311 + kGate.flop, 20 + 1};
+      return {311 + kGate.flop, 12 + 1};  // J and Jinv: eulerTrig each
     case ControllerKind::kDlpid:
-      return {178 + kGate.flop, 10 + 1};
+      return {178 + kGate.flop, 6 + 1};
   }
   return {0, 0};
 }

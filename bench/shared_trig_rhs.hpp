@@ -1,24 +1,20 @@
 #pragma once
 /// \file
-/// Prototype of a cheaper plant right-hand side, to measure what the fix proposed in
-/// docs/performance.md would give (it belongs in include/ and src/plant.*, which this
-/// benchmark does not own):
-///  - the sines and cosines of phi, theta, psi computed once per evaluation (3 sin/cos
-///    pairs) and shared by R_nb, T_nb and g(eta), instead of 13 separate calls;
-///  - the disturbance amplitude_i sin(omega_i t + phase_i) advanced from the start of the
-///    control period by the angle-addition formula with a table of the fixed-step offsets,
-///    instead of 6 sin calls per evaluation;
-///  - M^-1 formed once (M is constant), so nu_dot is one 6x6 product instead of two
-///    triangular solves, whose chain of dependent divisions sets the latency of the RHS.
-/// Same equations as CvodePlant::evalRhs (checked in the benchmark set-up).
+/// The plant right-hand side for a fixed-step integrator (RK4): CvodePlant::evalRhs (the
+/// sines and cosines of phi, theta, psi once per evaluation through EulerTrig, M^-1 formed
+/// once in Model: both now in include/ and src/plant.cpp) plus what only a fixed step
+/// allows: the disturbance amplitude_i sin(omega_i t + phase_i) advanced from the start of
+/// the control period by the angle-addition formula with a table of the stage offsets,
+/// instead of 6 sin calls per evaluation. Same equations as CvodePlant::evalRhs (checked
+/// in the benchmark set-up).
 #include <cmath>
 #include <vector>
 
 #include "plant.hpp"
 #include "scenario.hpp"
-#include <Eigen/LU>
 
 #include "uuvtrack/dynamics/model.hpp"
+#include "uuvtrack/kinematics/euler_zyx.hpp"
 
 namespace uuvtrack::bench {
 
@@ -27,7 +23,6 @@ class SharedTrigRhs {
   /// substeps: fixed RK4 steps per control period T (stage offsets j h/2, j = 0..2n).
   SharedTrigRhs(const sim::Scenario& sc, int substeps)
       : model_(sc.plant),
-        Minv_(model_.M().inverse()),
         dist_(sc.disturbance),
         cos_theta_min_(sc.cos_theta_min) {
     const double half = 0.5 * sc.control_period / substeps;
@@ -51,42 +46,27 @@ class SharedTrigRhs {
     }
   }
 
-  /// x_dot at t0 + j h/2 for thrust tau (already clipped).
+  /// x_dot at t0 + j h/2 for thrust tau (already clipped). The kinematics and the model
+  /// are the library's (EulerTrig, etaDot, Model::accelerations with M^-1, as in
+  /// CvodePlant::evalRhs); only the disturbance differs (the angle-addition table).
   sim::Vec12 operator()(int j, const sim::Vec12& x, const Vector6<double>& tau) const {
     const auto& co = cos_off_[static_cast<std::size_t>(j)];
     const auto& so = sin_off_[static_cast<std::size_t>(j)];
     const Vector6<double> tau_d =
         dist_.amplitude.cwiseProduct(s0_.cwiseProduct(co) + c0_.cwiseProduct(so));
-    const double sphi = std::sin(x(3)), cphi = std::cos(x(3));
-    double cth = std::cos(x(4));
-    const double sth = std::sin(x(4));
-    const double spsi = std::sin(x(5)), cpsi = std::cos(x(5));
-    const double cth_g = cth;  // restoring uses the true cos(theta)
-    if (!(std::abs(cth) >= cos_theta_min_)) cth = (cth < 0) ? -cos_theta_min_ : cos_theta_min_;
-    const double u = x(6), v = x(7), w = x(8), p = x(9), q = x(10), r = x(11);
-    sim::Vec12 xd;
-    // R_nb [u v w]^T (Fossen's Rzyx) and T_nb [p q r]^T (Tzyx).
-    xd(0) = cpsi * cth_g * u + (-spsi * cphi + cpsi * sth * sphi) * v + (spsi * sphi + cpsi * cphi * sth) * w;
-    xd(1) = spsi * cth_g * u + (cpsi * cphi + sphi * sth * spsi) * v + (-cpsi * sphi + sth * spsi * cphi) * w;
-    xd(2) = -sth * u + cth_g * sphi * v + cth_g * cphi * w;
-    const double tth = sth / cth;
-    xd(3) = p + sphi * tth * q + cphi * tth * r;
-    xd(4) = cphi * q - sphi * r;
-    xd(5) = (sphi * q + cphi * r) / cth;
-    const VehicleParams<double>& P = model_.params();
-    Vector6<double> g = Vector6<double>::Zero();
-    const double wz = P.zG * P.m0 * P.g;
-    g(3) = wz * cth_g * sphi;
-    g(4) = wz * sth;
+    const Vector6<double> eta = x.head<6>();
     const Vector6<double> nu = x.tail<6>();
-    xd.tail<6>() =
-        Minv_ * (model_.actuation(tau) + tau_d - model_.coriolis(nu) - model_.damping(nu) - g);
+    const EulerTrig<double> trig = eulerTrig(eta);
+    Vector6<double> eta_dot;
+    etaDot(trig, nu, eta_dot, cos_theta_min_);
+    sim::Vec12 xd;
+    xd.head<6>() = eta_dot;
+    xd.tail<6>() = model_.accelerations(trig, nu, tau, tau_d);
     return xd;
   }
 
  private:
   Model<double> model_;
-  Matrix6<double> Minv_;
   sim::Disturbance dist_;
   double cos_theta_min_;
   std::vector<Vector6<double>> cos_off_, sin_off_;

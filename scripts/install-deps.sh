@@ -27,6 +27,10 @@ packages=(
   libcli11-dev           # simulator: command line
   libbenchmark-dev       # benchmarks (bench/, scripts/bench.sh)
   python3 python3-matplotlib  # plots and the README results table
+  parallel               # GNU parallel: Monte-Carlo shards on one machine (docs/reliability.md)
+  # scripts/ci-gates.sh: sanitizers need nothing more than g++; these are the other gates
+  clang-tidy-14 clang-format-14   # static analysis and the format gate
+  clang-14 libclang-rt-14-dev     # libFuzzer (clang++ -fsanitize=fuzzer,address,undefined)
 )
 
 # The firmware lane (examples/firmware/, scripts/firmware-ci.sh). Deliberately NOT the

@@ -64,11 +64,18 @@ ordered_json configJson(const Scenario& sc, const MonteCarloConfig& c) {
 }
 
 ordered_json drawsJson(const RunDraws& d) {
-  return ordered_json{{"m0", d.m0},   {"Ixx", d.Ixx}, {"Iyy", d.Iyy},
-                      {"Izz", d.Izz}, {"dt1", d.dt1}, {"dt2", d.dt2},
-                      {"d1", d.d1},   {"d2", d.d2},   {"disturbance", d.disturbance},
-                      {"eta_offset", std::vector<double>(d.eta_offset.data(), d.eta_offset.data() + 6)},
-                      {"nu_offset", std::vector<double>(d.nu_offset.data(), d.nu_offset.data() + 6)}};
+  return ordered_json{
+      {"m0", d.m0},
+      {"Ixx", d.Ixx},
+      {"Iyy", d.Iyy},
+      {"Izz", d.Izz},
+      {"dt1", d.dt1},
+      {"dt2", d.dt2},
+      {"d1", d.d1},
+      {"d2", d.d2},
+      {"disturbance", d.disturbance},
+      {"eta_offset", std::vector<double>(d.eta_offset.data(), d.eta_offset.data() + 6)},
+      {"nu_offset", std::vector<double>(d.nu_offset.data(), d.nu_offset.data() + 6)}};
 }
 
 /// One (run, controller) result as a record.
@@ -82,15 +89,16 @@ ordered_json recordJson(int run, ControllerKind kind, const RunDraws& draws, con
                           r.angular_velocity.final_max};
   bool met = r.ok;
   if (sc.has_claims) {
-    const double claims[4] = {sc.claims.position_m, sc.claims.angle_rad, sc.claims.linear_velocity_mps,
-                              sc.claims.angular_velocity_radps};
+    const double claims[4] = {sc.claims.position_m, sc.claims.angle_rad,
+                              sc.claims.linear_velocity_mps, sc.claims.angular_velocity_radps};
     for (int i = 0; i < 4; ++i) met = met && figs[i] <= claims[i];
   }
   j["success"] = met;
   if (!r.ok) j["failure"] = {{"time_s", r.failure_time}, {"message", r.failure_message}};
   ordered_json fm;
   ordered_json rms;
-  const double rmss[4] = {r.position.rms, r.angle.rms, r.linear_velocity.rms, r.angular_velocity.rms};
+  const double rmss[4] = {r.position.rms, r.angle.rms, r.linear_velocity.rms,
+                          r.angular_velocity.rms};
   for (std::size_t i = 0; i < 4; ++i) {
     fm[kFigures[i]] = figs[i];
     rms[kFigures[i]] = rmss[i];
@@ -121,9 +129,10 @@ void progressBar(std::size_t done, std::size_t total, double elapsed) {
   const int filled = static_cast<int>(f * kWidth);
   std::string bar(static_cast<std::size_t>(filled), '#');
   bar.resize(kWidth, '.');
-  const double eta = done ? elapsed * static_cast<double>(total - done) / static_cast<double>(done) : 0.0;
-  std::fprintf(stderr, "\r[%s] %zu/%zu runs, %.0f s elapsed, ~%.0f s left ", bar.c_str(), done, total,
-               elapsed, eta);
+  const double eta =
+      done ? elapsed * static_cast<double>(total - done) / static_cast<double>(done) : 0.0;
+  std::fprintf(stderr, "\r[%s] %zu/%zu runs, %.0f s elapsed, ~%.0f s left ", bar.c_str(), done,
+               total, elapsed, eta);
   std::fflush(stderr);
 }
 
@@ -162,7 +171,8 @@ RunDraws drawRun(const MonteCarloConfig& c, int run) {
   SplitMix64 g = runGenerator(c.seed, static_cast<std::uint64_t>(run), 0);
   RunDraws d;
   const double lo = 1 - c.param_spread, hi = 1 + c.param_spread;
-  for (double* f : {&d.m0, &d.Ixx, &d.Iyy, &d.Izz, &d.dt1, &d.dt2, &d.d1, &d.d2}) *f = g.uniform(lo, hi);
+  for (double* f : {&d.m0, &d.Ixx, &d.Iyy, &d.Izz, &d.dt1, &d.dt2, &d.d1, &d.d2})
+    *f = g.uniform(lo, hi);
   d.disturbance = std::exp(g.uniform(std::log(c.disturbance_min), std::log(c.disturbance_max)));
   for (int i = 0; i < 6; ++i) {
     const double a = c.offset_eta[i < 3 ? 0 : 1];
@@ -211,8 +221,8 @@ double percentile(const std::vector<double>& sorted, double p) {
 
 // ------------------------------------------------------------------ runs
 
-ordered_json runMonteCarlo(const Scenario& base, const MonteCarloConfig& c, const Shard& shard, int jobs,
-                           bool progress) {
+ordered_json runMonteCarlo(const Scenario& base, const MonteCarloConfig& c, const Shard& shard,
+                           int jobs, bool progress) {
   if (shard.count < 1 || shard.index < 1 || shard.index > shard.count)
     throw std::runtime_error("shard must be I/N with 1 <= I <= N");
   struct Task {
@@ -234,8 +244,8 @@ ordered_json runMonteCarlo(const Scenario& base, const MonteCarloConfig& c, cons
       try {
         const Scenario sc = perturbedScenario(base, c, draws);
         if (const ValidationResult v = validate(sc.plant); !v.ok)
-          throw std::runtime_error(std::string("perturbed plant invalid: ") + (v.field ? v.field : "?") + ": " +
-                                   (v.message ? v.message : ""));
+          throw std::runtime_error(std::string("perturbed plant invalid: ") +
+                                   (v.field ? v.field : "?") + ": " + (v.message ? v.message : ""));
         SplitMix64 noise = runGenerator(c.seed, static_cast<std::uint64_t>(task.run),
                                         1 + static_cast<std::uint64_t>(kind));
         RunOptions opt;
@@ -258,11 +268,14 @@ ordered_json runMonteCarlo(const Scenario& base, const MonteCarloConfig& c, cons
   };
 
   const auto wall0 = std::chrono::steady_clock::now();
-  const int n_threads = std::max(1, std::min<int>(jobs, static_cast<int>(std::max<std::size_t>(tasks.size(), 1))));
+  const int n_threads =
+      std::max(1, std::min<int>(jobs, static_cast<int>(std::max<std::size_t>(tasks.size(), 1))));
   std::vector<std::thread> pool;
   pool.reserve(static_cast<std::size_t>(n_threads));
   for (int i = 0; i < n_threads; ++i) pool.emplace_back(worker);
-  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count(); };
+  auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  };
   if (progress) {
     while (done.load() < tasks.size()) {
       progressBar(done.load(), tasks.size(), elapsed());
@@ -308,7 +321,8 @@ ordered_json summarizeMonteCarlo(const ordered_json& config, const ordered_json&
       if (r.at("success").get<bool>()) ++success;
       if (!r.at("ok").get<bool>()) continue;
       ++ok;
-      for (std::size_t i = 0; i < 4; ++i) figs[i].push_back(r.at("final_max").at(kFigures[i]).get<double>());
+      for (std::size_t i = 0; i < 4; ++i)
+        figs[i].push_back(r.at("final_max").at(kFigures[i]).get<double>());
       triggers.push_back(r.at("triggers").get<double>());
     }
     ordered_json s;
@@ -338,15 +352,19 @@ ordered_json mergeMonteCarlo(const std::vector<ordered_json>& docs) {
   for (std::size_t f = 0; f < docs.size(); ++f) {
     const ordered_json& d = docs[f];
     if (d.value("kind", "") != kKind || d.value("version", 0) != kVersion)
-      throw std::runtime_error("file " + std::to_string(f + 1) + " is not a uuvsim montecarlo summary");
-    if (d.at("config") != config)
       throw std::runtime_error("file " + std::to_string(f + 1) +
-                               " has a different configuration (scenario, seed, runs, controllers or "
-                               "randomisation) than file 1");
+                               " is not a uuvsim montecarlo summary");
+    if (d.at("config") != config)
+      throw std::runtime_error(
+          "file " + std::to_string(f + 1) +
+          " has a different configuration (scenario, seed, runs, controllers or "
+          "randomisation) than file 1");
     for (const auto& r : d.at("records")) {
-      const auto key = std::make_pair(r.at("run").get<int>(), order.at(r.at("controller").get<std::string>()));
+      const auto key =
+          std::make_pair(r.at("run").get<int>(), order.at(r.at("controller").get<std::string>()));
       if (!by_key.emplace(key, r).second)
-        throw std::runtime_error("run " + std::to_string(key.first) + " (" + r.at("controller").get<std::string>() +
+        throw std::runtime_error("run " + std::to_string(key.first) + " (" +
+                                 r.at("controller").get<std::string>() +
                                  ") appears in more than one file: overlapping shards");
     }
     for (const auto& s : d.at("info").at("shards")) shards.push_back(s);

@@ -19,16 +19,17 @@ namespace uuvtrack::sim {
 /// What is randomised and how much. Every field goes into the output's "config".
 struct MonteCarloConfig {
   std::uint64_t seed = 1;
-  int runs = 100;                        ///< run indices 0 .. runs-1
+  int runs = 100;  ///< run indices 0 .. runs-1
   std::vector<ControllerKind> controllers{kAllControllers.begin(), kAllControllers.end()};
-  double duration = 0;                   ///< [s]; 0 keeps the scenario's duration
-  double param_spread = 0.2;             ///< mass, inertias, dampings x U[1 - s, 1 + s], each independent
-  double disturbance_min = 0.5;          ///< disturbance amplitudes x a factor, log-uniform in
-  double disturbance_max = 2.0;          ///<   [min, max], one factor per run
+  double duration = 0;           ///< [s]; 0 keeps the scenario's duration
+  double param_spread = 0.2;     ///< mass, inertias, dampings x U[1 - s, 1 + s], each independent
+  double disturbance_min = 0.5;  ///< disturbance amplitudes x a factor, log-uniform in
+  double disturbance_max = 2.0;  ///<   [min, max], one factor per run
   std::array<double, 2> noise_eta{0.005, 0.0005};  ///< Gaussian sigma: position [m], angle [rad]
-  std::array<double, 2> noise_nu{0.002, 0.0002};   ///< Gaussian sigma: linear [m/s], angular [rad/s]
-  std::array<double, 2> offset_eta{0.5, 0.05};     ///< eta(0) += U[-a, a]: position [m], angle [rad]
-  std::array<double, 2> offset_nu{0.05, 0.01};     ///< nu(0) += U[-a, a]: linear [m/s], angular [rad/s]
+  std::array<double, 2> noise_nu{0.002, 0.0002};  ///< Gaussian sigma: linear [m/s], angular [rad/s]
+  std::array<double, 2> offset_eta{0.5, 0.05};    ///< eta(0) += U[-a, a]: position [m], angle [rad]
+  std::array<double, 2> offset_nu{0.05,
+                                  0.01};  ///< nu(0) += U[-a, a]: linear [m/s], angular [rad/s]
 };
 
 /// The I-th (1-based) of N disjoint slices: run indices i with i % N == I - 1.
@@ -39,11 +40,11 @@ struct Shard {
 
 /// The random draws of one run index (shared by every controller: common random numbers).
 struct RunDraws {
-  double m0 = 1, Ixx = 1, Iyy = 1, Izz = 1;    ///< factors on the plant's mass and inertias
-  double dt1 = 1, dt2 = 1, d1 = 1, d2 = 1;     ///< factors on the plant's dampings
-  double disturbance = 1;                      ///< factor on the disturbance amplitudes
-  Vec6 eta_offset = Vec6::Zero();              ///< [m, rad]
-  Vec6 nu_offset = Vec6::Zero();               ///< [m/s, rad/s]
+  double m0 = 1, Ixx = 1, Iyy = 1, Izz = 1;  ///< factors on the plant's mass and inertias
+  double dt1 = 1, dt2 = 1, d1 = 1, d2 = 1;   ///< factors on the plant's dampings
+  double disturbance = 1;                    ///< factor on the disturbance amplitudes
+  Vec6 eta_offset = Vec6::Zero();            ///< [m, rad]
+  Vec6 nu_offset = Vec6::Zero();             ///< [m/s, rad/s]
 };
 
 /// SplitMix64 (Steele, Lea, Flood 2014): small, fast, and fully specified, so the draws are
@@ -52,9 +53,9 @@ class SplitMix64 {
  public:
   explicit SplitMix64(std::uint64_t seed) : state_(seed) {}
   std::uint64_t next();
-  double uniform();                  ///< [0, 1), 53 bits
+  double uniform();  ///< [0, 1), 53 bits
   double uniform(double a, double b);
-  double normal();                   ///< standard normal (Box-Muller, both values used)
+  double normal();  ///< standard normal (Box-Muller, both values used)
 
  private:
   std::uint64_t state_;
@@ -69,7 +70,8 @@ SplitMix64 runGenerator(std::uint64_t seed, std::uint64_t run, std::uint64_t str
 RunDraws drawRun(const MonteCarloConfig& config, int run);
 
 /// The scenario of one run (plant, disturbance, initial state changed; controllers not).
-Scenario perturbedScenario(const Scenario& base, const MonteCarloConfig& config, const RunDraws& draws);
+Scenario perturbedScenario(const Scenario& base, const MonteCarloConfig& config,
+                           const RunDraws& draws);
 
 /// Runs the slice `shard` with `jobs` threads; `progress` draws a bar on stderr.
 /// Returns the output document (see docs/reliability.md for its layout).
@@ -78,7 +80,7 @@ nlohmann::ordered_json runMonteCarlo(const Scenario& base, const MonteCarloConfi
 
 /// Combines shard documents of the same configuration. Throws std::runtime_error when the
 /// configurations differ or a (run, controller) record appears twice.
-nlohmann::ordered_json mergeMonteCarlo(const std::vector<nlohmann::ordered_json>& documents);
+nlohmann::ordered_json mergeMonteCarlo(const std::vector<nlohmann::ordered_json>& docs);
 
 /// The "summary" block from "config" and "records" (used by both of the above).
 nlohmann::ordered_json summarizeMonteCarlo(const nlohmann::ordered_json& config,

@@ -27,7 +27,8 @@ std::string flagName(int flag) {
 }
 
 void check(int flag, const char* what) {
-  if (flag < 0) throw std::runtime_error(std::string("CVODE set-up: ") + what + " failed: " + flagName(flag));
+  if (flag < 0)
+    throw std::runtime_error(std::string("CVODE set-up: ") + what + " failed: " + flagName(flag));
 }
 
 template <class T>
@@ -38,12 +39,14 @@ T* checkPtr(T* p, const char* what) {
 
 /// CVODE's messages go to the plant (the last error is added to the failure message)
 /// instead of stderr: a failed Monte-Carlo run must not flood the terminal.
-void cvodeErrHandler(int error_code, const char* module, const char* function, char* msg, void* user) {
+void cvodeErrHandler(int error_code, const char* module, const char* function, char* msg,
+                     void* user) {
   static_cast<CvodePlant*>(user)->solverMessage(error_code, module, function, msg);
 }
 
 int cvodeRhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
-  return static_cast<CvodePlant*>(user)->evalRhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+  return static_cast<CvodePlant*>(user)->evalRhs(t, N_VGetArrayPointer(y),
+                                                 N_VGetArrayPointer(ydot));
 }
 
 struct ContextDeleter {
@@ -105,16 +108,19 @@ CvodePlant::CvodePlant(const VehicleParams<double>& vehicle, const Disturbance& 
     s_->ls.reset(checkPtr(SUNLinSol_Dense(s_->y.get(), s_->A.get(), ctx), "SUNLinSol_Dense"));
     check(CVodeSetLinearSolver(mem, s_->ls.get(), s_->A.get()), "CVodeSetLinearSolver");
   } else {
-    s_->nls.reset(checkPtr(SUNNonlinSol_FixedPoint(s_->y.get(), 0, ctx), "SUNNonlinSol_FixedPoint"));
+    s_->nls.reset(
+        checkPtr(SUNNonlinSol_FixedPoint(s_->y.get(), 0, ctx), "SUNNonlinSol_FixedPoint"));
     check(CVodeSetNonlinearSolver(mem, s_->nls.get()), "CVodeSetNonlinearSolver");
   }
 }
 
 CvodePlant::~CvodePlant() = default;
 
-void CvodePlant::solverMessage(int error_code, const char* module, const char* function, const char* msg) {
+void CvodePlant::solverMessage(int error_code, const char* module, const char* function,
+                               const char* msg) {
   if (error_code < 0)
-    last_error_ = std::string(module ? module : "") + " " + (function ? function : "") + ": " + (msg ? msg : "");
+    last_error_ = std::string(module ? module : "") + " " + (function ? function : "") + ": " +
+                  (msg ? msg : "");
   else
     ++warnings_;
 }
@@ -132,14 +138,16 @@ int CvodePlant::rhsWith(double t, const double* y, double* ydot, const Vector6<d
   }
   const Vector6<double> eta = x.head<6>();
   const Vector6<double> nu = x.tail<6>();
+  // The sines and cosines of phi, theta, psi once, shared by R_nb, T_nb and g(eta).
+  const EulerTrig<double> trig = eulerTrig(eta);
   Vector6<double> eta_dot;
-  if (etaDot(eta, nu, eta_dot, cos_theta_min_) != AttitudeStatus::kOk) {
+  if (etaDot(trig, nu, eta_dot, cos_theta_min_) != AttitudeStatus::kOk) {
     gimbal_lock = true;
     return -1;
   }
   Eigen::Map<Vec12> xd(ydot);
   xd.head<6>() = eta_dot;
-  xd.tail<6>() = model_.accelerations(eta, nu, tau, disturbance_.evaluate(t));
+  xd.tail<6>() = model_.accelerations(trig, nu, tau, disturbance_.evaluate(t));
   return 0;
 }
 
@@ -150,15 +158,62 @@ Vec12 CvodePlant::derivative(double t, const Vec12& x, const Vector6<double>& ta
   return xd;
 }
 
+void CvodePlant::setRestartOptions(const RestartOptions& r) {
+  // CVODE accepts a lower maximum order only (it keeps the arrays it allocated at CVodeInit).
+  if (r.max_order > 0) check(CVodeSetMaxOrd(s_->mem.get(), r.max_order), "CVodeSetMaxOrd");
+  restart_ = r;
+  restart_.max_order = r.max_order > 0 ? r.max_order : restart_.max_order;
+  can_continue_ = false;  // the new order takes effect cleanly at the next re-init
+}
+
+void CvodePlant::addStats() {
+  // CVODE's counters run from the last CVodeReInit; add what this advance() added.
+  void* mem = s_->mem.get();
+  SolverStats now;
+  long nni = 0, nncf = 0;
+  if (CVodeGetNumSteps(mem, &now.steps) != CV_SUCCESS) now.steps = since_init_.steps;
+  if (CVodeGetNumRhsEvals(mem, &now.rhs_evals) != CV_SUCCESS) now.rhs_evals = since_init_.rhs_evals;
+  if (CVodeGetNumLinSolvSetups(mem, &now.linear_setups) != CV_SUCCESS)
+    now.linear_setups = since_init_.linear_setups;
+  if (CVodeGetNumErrTestFails(mem, &now.error_test_fails) != CV_SUCCESS)
+    now.error_test_fails = since_init_.error_test_fails;
+  if (CVodeGetNonlinSolvStats(mem, &nni, &nncf) == CV_SUCCESS) {
+    now.nonlinear_iters = nni;
+    now.nonlinear_conv_fails = nncf;
+  } else {
+    now.nonlinear_iters = since_init_.nonlinear_iters;
+    now.nonlinear_conv_fails = since_init_.nonlinear_conv_fails;
+  }
+  if (options_.method == SolverMethod::kBdf) {
+    if (CVodeGetNumJacEvals(mem, &now.jac_evals) != CVLS_SUCCESS) now.jac_evals = since_init_.jac_evals;
+    if (CVodeGetNumLinRhsEvals(mem, &now.rhs_evals_jac) != CVLS_SUCCESS)
+      now.rhs_evals_jac = since_init_.rhs_evals_jac;
+  }
+  stats_.steps += now.steps - since_init_.steps;
+  stats_.rhs_evals += now.rhs_evals - since_init_.rhs_evals;
+  stats_.linear_setups += now.linear_setups - since_init_.linear_setups;
+  stats_.error_test_fails += now.error_test_fails - since_init_.error_test_fails;
+  stats_.nonlinear_iters += now.nonlinear_iters - since_init_.nonlinear_iters;
+  stats_.nonlinear_conv_fails += now.nonlinear_conv_fails - since_init_.nonlinear_conv_fails;
+  stats_.jac_evals += now.jac_evals - since_init_.jac_evals;
+  stats_.rhs_evals_jac += now.rhs_evals_jac - since_init_.rhs_evals_jac;
+  since_init_ = now;
+}
+
 AdvanceResult CvodePlant::advance(double t0, double t1, const Vector6<double>& tau, Vec12& x) {
   AdvanceResult res;
   // The actuators cannot exceed their limit, whatever the controller sends.
-  tau_held_ = tau.cwiseMax(-tau_max_).cwiseMin(tau_max_);
+  const Vector6<double> tau_clipped = tau.cwiseMax(-tau_max_).cwiseMin(tau_max_);
+  // No discontinuity at t0 (same thrust, same state, same time as where CVODE stopped):
+  // continuing keeps CVODE's order and step size instead of restarting at order 1.
+  const bool resume = restart_.skip_unchanged && can_continue_ && t0 == t_end_ && x == x_end_ &&
+                      tau_clipped == tau_held_;
+  can_continue_ = false;
+  tau_held_ = tau_clipped;
   gimbal_lock_ = false;
   non_finite_ = false;
   last_error_.clear();
   N_Vector y = s_->y.get();
-  Eigen::Map<Vec12>(N_VGetArrayPointer(y)) = x;
   void* mem = s_->mem.get();
   auto fail = [&](int flag, const std::string& what) {
     res.ok = false;
@@ -166,27 +221,30 @@ AdvanceResult CvodePlant::advance(double t0, double t1, const Vector6<double>& t
     res.message = what + " (" + flagName(flag) + ")";
     return res;
   };
-  int flag = CVodeReInit(mem, t0, y);
-  if (flag < 0) return fail(flag, "CVodeReInit");
+  int flag = 0;
+  if (resume) {
+    ++continuations_;
+  } else {
+    ++reinits_;
+    Eigen::Map<Vec12>(N_VGetArrayPointer(y)) = x;
+    flag = CVodeReInit(mem, t0, y);
+    if (flag < 0) return fail(flag, "CVodeReInit");
+    since_init_ = SolverStats{};
+    // CVODE's own first-step estimate costs RHS evaluations at every sample; the step it
+    // chose at the previous re-init fits the next one (same dynamics, same tolerances).
+    flag = CVodeSetInitStep(mem, restart_.reuse_init_step ? init_step_ : 0.0);
+    if (flag < 0) return fail(flag, "CVodeSetInitStep");
+  }
   flag = CVodeSetStopTime(mem, t1);
   if (flag < 0) return fail(flag, "CVodeSetStopTime");
   sunrealtype tret = t0;
   flag = CVode(mem, t1, y, &tret, CV_NORMAL);
 
-  // Statistics of this interval (CVodeReInit reset them), also after a failure.
-  long nst = 0, nfe = 0, nsetups = 0, netf = 0, nni = 0, nncf = 0;
-  if (CVodeGetNumSteps(mem, &nst) == CV_SUCCESS) stats_.steps += nst;
-  if (CVodeGetNumRhsEvals(mem, &nfe) == CV_SUCCESS) stats_.rhs_evals += nfe;
-  if (CVodeGetNumLinSolvSetups(mem, &nsetups) == CV_SUCCESS) stats_.linear_setups += nsetups;
-  if (CVodeGetNumErrTestFails(mem, &netf) == CV_SUCCESS) stats_.error_test_fails += netf;
-  if (CVodeGetNonlinSolvStats(mem, &nni, &nncf) == CV_SUCCESS) {
-    stats_.nonlinear_iters += nni;
-    stats_.nonlinear_conv_fails += nncf;
-  }
-  if (options_.method == SolverMethod::kBdf) {
-    long nje = 0, nfeLS = 0;
-    if (CVodeGetNumJacEvals(mem, &nje) == CVLS_SUCCESS) stats_.jac_evals += nje;
-    if (CVodeGetNumLinRhsEvals(mem, &nfeLS) == CVLS_SUCCESS) stats_.rhs_evals_jac += nfeLS;
+  // Statistics of this interval, also after a failure.
+  addStats();
+  if (!resume && restart_.reuse_init_step && flag >= 0) {
+    sunrealtype h0 = 0;
+    if (CVodeGetActualInitStep(mem, &h0) == CV_SUCCESS && std::isfinite(h0) && h0 > 0) init_step_ = h0;
   }
 
   if (flag < 0) {
@@ -208,7 +266,11 @@ AdvanceResult CvodePlant::advance(double t0, double t1, const Vector6<double>& t
     res.ok = false;
     res.flag = flag;
     res.message = "non-finite state at t = " + std::to_string(t1) + " s";
+    return res;
   }
+  can_continue_ = true;
+  t_end_ = t1;
+  x_end_ = x;
   return res;
 }
 

@@ -20,15 +20,30 @@ struct SolverStats {
   long error_test_fails = 0;
   long nonlinear_iters = 0;
   long nonlinear_conv_fails = 0;
-  long jac_evals = 0;          ///< BDF only
-  long rhs_evals_jac = 0;      ///< BDF only: f evaluations for the difference-quotient Jacobian
+  long jac_evals = 0;      ///< BDF only
+  long rhs_evals_jac = 0;  ///< BDF only: f evaluations for the difference-quotient Jacobian
+};
+
+/// How advance() restarts CVODE at a sample (the defaults are the fastest measured,
+/// docs/performance.md; the other settings are kept for the benchmarks' comparison).
+struct RestartOptions {
+  /// Continue the integration without CVodeReInit when nothing is discontinuous at t0:
+  /// t0 is where the previous advance() ended, x is the state it returned (bit for bit)
+  /// and the clipped thrust equals the held one in every channel.
+  bool skip_unchanged = true;
+  /// After a CVodeReInit, start with the first step CVODE chose at the previous re-init
+  /// (CVodeSetInitStep) instead of its own estimate, which costs RHS evaluations.
+  bool reuse_init_step = true;
+  /// CVodeSetMaxOrd, lower than before only; 0 keeps the current one (CVODE's default:
+  /// 12 for Adams, 5 for BDF).
+  int max_order = 0;
 };
 
 /// Outcome of one advance().
 struct AdvanceResult {
   bool ok = true;
-  int flag = 0;          ///< CVODE return flag (0 when ok)
-  std::string message;   ///< what failed, incl. the flag name
+  int flag = 0;         ///< CVODE return flag (0 when ok)
+  std::string message;  ///< what failed, incl. the flag name
 };
 
 /// CVODE plant. Owns SUNContext, N_Vector, the CVODE memory and (BDF) the dense matrix and
@@ -42,7 +57,9 @@ class CvodePlant {
   CvodePlant& operator=(const CvodePlant&) = delete;
 
   /// Integrates x = [eta; nu] from t0 to t1 (exactly, CVodeSetStopTime) with the body
-  /// thrust tau held. The solver is re-initialised at t0: the input is discontinuous there.
+  /// thrust tau held. The solver is re-initialised at t0, where the input is discontinuous,
+  /// unless nothing changed since the previous advance() (RestartOptions::skip_unchanged):
+  /// then CVODE continues with its step size and order.
   /// Throws std::runtime_error only for set-up errors; numerical failure is returned.
   AdvanceResult advance(double t0, double t1, const Vector6<double>& tau, Vec12& x);
 
@@ -50,6 +67,13 @@ class CvodePlant {
   Vec12 derivative(double t, const Vec12& x, const Vector6<double>& tau) const;
 
   const SolverStats& stats() const { return stats_; }
+  /// advance() calls that re-initialised CVODE / continued without a re-init.
+  long reinits() const { return reinits_; }
+  long continuations() const { return continuations_; }
+
+  /// Changes the restart policy (takes effect at the next advance()).
+  void setRestartOptions(const RestartOptions& r);
+  const RestartOptions& restartOptions() const { return restart_; }
   const Model<double>& model() const { return model_; }
 
   /// The CVODE right-hand side on raw arrays of 12: 0 ok, -1 (unrecoverable) when the
@@ -66,6 +90,7 @@ class CvodePlant {
   struct Sundials;  // the owned SUNDIALS objects
   int rhsWith(double t, const double* y, double* ydot, const Vector6<double>& tau,
               bool& gimbal_lock, bool& non_finite) const;
+  void addStats();
 
   Model<double> model_;
   Disturbance disturbance_;
@@ -73,9 +98,17 @@ class CvodePlant {
   double cos_theta_min_;
   double tau_max_;
   Vector6<double> tau_held_ = Vector6<double>::Zero();
-  bool gimbal_lock_ = false;    // set by the RHS
-  bool non_finite_ = false;     // set by the RHS
+  bool gimbal_lock_ = false;  // set by the RHS
+  bool non_finite_ = false;   // set by the RHS
   SolverStats stats_;
+  SolverStats since_init_;      // CVODE's counters at the previous advance(), since the re-init
+  RestartOptions restart_;
+  bool can_continue_ = false;   // the previous advance() succeeded: CVODE holds its end state
+  double t_end_ = 0;            // where it ended
+  Vec12 x_end_ = Vec12::Zero(); // the state it returned
+  double init_step_ = 0;        // CVODE's first step after the previous re-init (0: none yet)
+  long reinits_ = 0;
+  long continuations_ = 0;
   std::string last_error_;
   long warnings_ = 0;
   std::unique_ptr<Sundials> s_;

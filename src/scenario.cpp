@@ -8,7 +8,6 @@
 #include <initializer_list>
 #include <map>
 #include <memory>
-#include <regex>
 #include <sstream>
 #include <utility>
 #include <vector>
@@ -30,17 +29,17 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 // Sane ranges of the fields with a physical meaning (docs/simulator.md, "Ranges").
-constexpr double kMaxDuration = 1e6;     // [s]
-constexpr double kMaxPeriod = 10;        // [s]
-constexpr double kMaxThrust = 1e6;       // [N, N m]
-constexpr double kMaxPosition = 1e6;     // [m]
-constexpr double kMaxAngle = 1e3;        // [rad]
-constexpr double kMaxSpeed = 1e2;        // [m/s, rad/s]
-constexpr double kMaxRate = 1e3;         // [rad/s] frequencies
-constexpr double kMaxForce = 1e6;        // [N, N m] disturbance amplitudes
-constexpr double kMaxMass = 1e6;         // [kg, kg m^2]
-constexpr double kMaxDamping = 1e7;      // [N s^2/m^2, N s/m, N m s^2, N m s]
-constexpr double kMaxNameLength = 200;   // characters of `name`
+constexpr double kMaxDuration = 1e6;    // [s]
+constexpr double kMaxPeriod = 10;       // [s]
+constexpr double kMaxThrust = 1e6;      // [N, N m]
+constexpr double kMaxPosition = 1e6;    // [m]
+constexpr double kMaxAngle = 1e3;       // [rad]
+constexpr double kMaxSpeed = 1e2;       // [m/s, rad/s]
+constexpr double kMaxRate = 1e3;        // [rad/s] frequencies
+constexpr double kMaxForce = 1e6;       // [N, N m] disturbance amplitudes
+constexpr double kMaxMass = 1e6;        // [kg, kg m^2]
+constexpr double kMaxDamping = 1e7;     // [N s^2/m^2, N s/m, N m s^2, N m s]
+constexpr double kMaxNameLength = 200;  // characters of `name`
 /// Per element of eta: positions, then angles.
 constexpr std::array<double, 6> kEtaRange = {kMaxPosition, kMaxPosition, kMaxPosition,
                                              kMaxAngle,    kMaxAngle,    kMaxAngle};
@@ -85,8 +84,8 @@ struct Loc {
 
 /// One key: value pair of a YAML mapping.
 struct Entry {
-  std::string key;   ///< full dotted path, e.g. "controllers.edlismc.location.alpha1"
-  int line = 1;      ///< 1-based line of the key
+  std::string key;  ///< full dotted path, e.g. "controllers.edlismc.location.alpha1"
+  int line = 1;     ///< 1-based line of the key
   YAML::Node value;
 };
 
@@ -95,7 +94,8 @@ class Reader {
   explicit Reader(std::string file) : file_(std::move(file)) {}
 
   [[noreturn]] void fail(int line, const std::string& key, const std::string& msg) const {
-    throw ScenarioError(file_ + ":" + std::to_string(line) + ": key '" + printable(key) + "': " + printable(msg));
+    throw ScenarioError(file_ + ":" + std::to_string(line) + ": key '" + printable(key) +
+                        "': " + printable(msg));
   }
   [[noreturn]] void fail(const Entry& e, const std::string& msg) const { fail(e.line, e.key, msg); }
 
@@ -120,7 +120,9 @@ class Reader {
     if (std::abs(v) > max_abs) fail(line, key, "out of range: |value| must be <= " + fmt(max_abs));
     return v;
   }
-  double bounded(const Entry& e, double max_abs) const { return bounded(e.value, e.line, e.key, max_abs); }
+  double bounded(const Entry& e, double max_abs) const {
+    return bounded(e.value, e.line, e.key, max_abs);
+  }
   /// A number in (0, max].
   double positive(const Entry& e, double max) const {
     const double v = positive(e);
@@ -156,14 +158,15 @@ class Reader {
       return v;
     }
     if (!e.value.IsSequence())
-      fail(e, allow_scalar ? "expected a number or a list of 6 numbers" : "expected a list of 6 numbers");
-    if (e.value.size() != 6)
-      fail(e, "expected 6 values, got " + std::to_string(e.value.size()));
+      fail(e, allow_scalar ? "expected a number or a list of 6 numbers"
+                           : "expected a list of 6 numbers");
+    if (e.value.size() != 6) fail(e, "expected 6 values, got " + std::to_string(e.value.size()));
     for (std::size_t i = 0; i < 6; ++i) {
       const YAML::Node item = e.value[i];
       const int line = lineOf(item);
       const std::string key = e.key + "[" + std::to_string(i) + "]";
-      v(static_cast<int>(i)) = range ? bounded(item, line, key, (*range)[i]) : number(item, line, key);
+      v(static_cast<int>(i)) =
+          range ? bounded(item, line, key, (*range)[i]) : number(item, line, key);
       if (lines) (*lines)[i] = line;
     }
     return v;
@@ -226,22 +229,57 @@ class Reader {
       out = v;
       return true;
     }
-    // Multiples of pi: [sign][coefficient][*]pi[/denominator]. libstdc++'s std::regex
-    // recurses per character, so long strings never reach it (found by fuzzing).
-    if (s.size() > 64) return false;
-    static const std::regex kPiRe(
-        R"(^([+-])?\s*((?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?)?\s*\*?\s*pi\s*(?:/\s*((?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?))?$)");
-    std::smatch m;
-    if (!std::regex_match(s, m, kPiRe)) return false;
+    // Multiples of pi: [sign][coefficient][*]pi[/denominator], scanned by hand (no
+    // std::regex: libstdc++'s recurses per character and trips GCC 12's
+    // -Wmaybe-uninitialized under the sanitizers).
+    std::size_t i = 0;
+    auto spaces = [&] {
+      while (i < s.size() && (s[i] == ' ' || s[i] == '\t')) ++i;
+    };
+    bool negative = false;
+    if (i < s.size() && (s[i] == '+' || s[i] == '-')) negative = s[i++] == '-';
+    spaces();
     double value = kPi;
-    if (m[2].matched) value *= std::strtod(m[2].str().c_str(), nullptr);
-    if (m[3].matched) {
-      const double den = std::strtod(m[3].str().c_str(), nullptr);
-      if (den == 0) return false;
+    double coefficient = 0;
+    if (scanDecimal(s, i, coefficient)) value *= coefficient;
+    spaces();
+    if (i < s.size() && s[i] == '*') ++i;
+    spaces();
+    if (s.compare(i, 2, "pi") != 0) return false;
+    i += 2;
+    spaces();
+    if (i < s.size() && s[i] == '/') {
+      ++i;
+      spaces();
+      double den = 0;
+      if (!scanDecimal(s, i, den) || den == 0) return false;
       value /= den;
     }
-    if (m[1].matched && m[1].str() == "-") value = -value;
-    out = value;
+    if (i != s.size()) return false;
+    out = negative ? -value : value;
+    return true;
+  }
+  /// An unsigned decimal at s[i]: (digits[.digits*] | .digits)([eE][+-]digits)?; advances i.
+  static bool scanDecimal(const std::string& s, std::size_t& i, double& out) {
+    auto digit = [&](std::size_t k) { return k < s.size() && s[k] >= '0' && s[k] <= '9'; };
+    std::size_t k = i;
+    bool any = false;
+    while (digit(k)) ++k, any = true;
+    if (k < s.size() && s[k] == '.') {
+      ++k;
+      while (digit(k)) ++k, any = true;
+    }
+    if (!any) return false;
+    if (k < s.size() && (s[k] == 'e' || s[k] == 'E')) {
+      std::size_t e = k + 1;
+      if (e < s.size() && (s[e] == '+' || s[e] == '-')) ++e;
+      if (digit(e)) {
+        while (digit(e)) ++e;
+        k = e;
+      }
+    }
+    out = std::strtod(s.substr(i, k - i).c_str(), nullptr);
+    i = k;
     return true;
   }
   static std::string trim(const std::string& s) {
@@ -260,7 +298,8 @@ class Map {
   Map(const Reader& r, const YAML::Node& node, const std::string& path, int line,
       std::initializer_list<const char*> allowed)
       : r_(r), path_(path) {
-    if (!node.IsMap()) r.fail(line, path.empty() ? "(document)" : path, "expected a mapping of keys");
+    if (!node.IsMap())
+      r.fail(line, path.empty() ? "(document)" : path, "expected a mapping of keys");
     for (auto it = node.begin(); it != node.end(); ++it) {
       const int kline = Reader::lineOf(it->first);
       if (!it->first.IsScalar()) r.fail(kline, path, "keys must be plain names");
@@ -274,7 +313,8 @@ class Map {
         r.fail(kline, full, "unknown key (allowed here: " + list + ")");
       }
       for (const Entry& e : entries_)
-        if (e.key == full) r.fail(kline, full, "duplicate key (first on line " + std::to_string(e.line) + ")");
+        if (e.key == full)
+          r.fail(kline, full, "duplicate key (first on line " + std::to_string(e.line) + ")");
       entries_.push_back(Entry{full, kline, it->second});
     }
   }
@@ -306,8 +346,8 @@ class FieldMap {
   void addVec(const std::string& field, const Entry& e, const std::array<int, 6>& lines) {
     add(field, Loc{e.line, e.key});
     for (int i = 0; i < 6; ++i)
-      add(field + "[" + std::to_string(i) + "]", Loc{lines[static_cast<std::size_t>(i)],
-                                                     e.key + "[" + std::to_string(i) + "]"});
+      add(field + "[" + std::to_string(i) + "]",
+          Loc{lines[static_cast<std::size_t>(i)], e.key + "[" + std::to_string(i) + "]"});
   }
   /// Finds the node for (field, index): exact, with the index, without a bracket suffix.
   const Loc* find(const std::string& field, int index) const {
@@ -336,13 +376,13 @@ class FieldMap {
   const std::string msg = v.message ? v.message : "invalid";
   if (const Loc* loc = fields.find(field, v.index)) {
     std::string key = loc->key;
-    if (v.index >= 0 && key.find('[') == std::string::npos &&
-        field.find('[') == std::string::npos)
+    if (v.index >= 0 && key.find('[') == std::string::npos && field.find('[') == std::string::npos)
       key += "[" + std::to_string(v.index) + "]";
     r.fail(loc->line, key, msg);
   }
   std::string f = prefix + field;
-  if (v.index >= 0 && field.find('[') == std::string::npos) f += "[" + std::to_string(v.index) + "]";
+  if (v.index >= 0 && field.find('[') == std::string::npos)
+    f += "[" + std::to_string(v.index) + "]";
   r.fail(section.line, section.key, f + " (not set in this file): " + msg);
 }
 
@@ -357,11 +397,21 @@ void readVehicle(const Reader& r, const Map& m, VehicleParams<double>& p, FieldM
   };
   using V = VehicleParams<double>;
   static const NumField kNum[] = {
-      {"m0", &V::m0, kMaxMass},        {"zG", &V::zG, 100},          {"g", &V::g, 100},
-      {"Ixx", &V::Ixx, kMaxMass},      {"Iyy", &V::Iyy, kMaxMass},   {"Izz", &V::Izz, kMaxMass},
-      {"Ip", &V::Ip, kMaxMass},        {"Iq", &V::Iq, kMaxMass},     {"Ir", &V::Ir, kMaxMass},
-      {"KQ", &V::KQ, 1e3},             {"KT", &V::KT, 1e3},          {"dt1", &V::dt1, kMaxDamping},
-      {"dt2", &V::dt2, kMaxDamping},   {"d1", &V::d1, kMaxDamping},  {"d2", &V::d2, kMaxDamping},
+      {"m0", &V::m0, kMaxMass},
+      {"zG", &V::zG, 100},
+      {"g", &V::g, 100},
+      {"Ixx", &V::Ixx, kMaxMass},
+      {"Iyy", &V::Iyy, kMaxMass},
+      {"Izz", &V::Izz, kMaxMass},
+      {"Ip", &V::Ip, kMaxMass},
+      {"Iq", &V::Iq, kMaxMass},
+      {"Ir", &V::Ir, kMaxMass},
+      {"KQ", &V::KQ, 1e3},
+      {"KT", &V::KT, 1e3},
+      {"dt1", &V::dt1, kMaxDamping},
+      {"dt2", &V::dt2, kMaxDamping},
+      {"d1", &V::d1, kMaxDamping},
+      {"d2", &V::d2, kMaxDamping},
       {"tau_max", &V::tau_max, kMaxThrust},
       {"coriolis_factor", &V::coriolis_factor, 10},
   };
@@ -373,24 +423,42 @@ void readVehicle(const Reader& r, const Map& m, VehicleParams<double>& p, FieldM
     }
   }
   if (const Entry* e = m.find("reaction_torque")) {
-    p.reaction_torque = static_cast<ReactionTorque>(
-        r.choice(*e, {"paper_factor", "main_propeller", "none"}));
+    p.reaction_torque =
+        static_cast<ReactionTorque>(r.choice(*e, {"paper_factor", "main_propeller", "none"}));
   }
   if (const Entry* e = m.find("sway_roll_coupling"))
     p.sway_roll_coupling = static_cast<SwayRollCoupling>(r.choice(*e, {"fossen", "paper_printed"}));
 }
 
-const std::initializer_list<const char*> kVehicleKeys = {
-    "preset", "m0", "zG", "g", "Ixx", "Iyy", "Izz", "Ip", "Iq", "Ir", "KQ", "KT", "dt1", "dt2",
-    "d1", "d2", "tau_max", "coriolis_factor", "reaction_torque", "sway_roll_coupling"};
+const std::initializer_list<const char*> kVehicleKeys = {"preset",
+                                                         "m0",
+                                                         "zG",
+                                                         "g",
+                                                         "Ixx",
+                                                         "Iyy",
+                                                         "Izz",
+                                                         "Ip",
+                                                         "Iq",
+                                                         "Ir",
+                                                         "KQ",
+                                                         "KT",
+                                                         "dt1",
+                                                         "dt2",
+                                                         "d1",
+                                                         "d2",
+                                                         "tau_max",
+                                                         "coriolis_factor",
+                                                         "reaction_torque",
+                                                         "sway_roll_coupling"};
 
 // ------------------------------------------------------------------ trajectory
 
 Trajectory<double> readTrajectory(const Reader& r, const Entry& te) {
-  const Map probe(r, te.value, te.key, te.line,
-                  {"type", "pose", "start", "rate", "radius", "omega", "phase", "x_c", "y_c", "z0",
-                   "climb_rate", "phi", "theta", "psi0", "psi_rate", "speed", "amplitude", "x0",
-                   "y0", "heading", "psi_amplitude"});
+  const Map probe(
+      r, te.value, te.key, te.line,
+      {"type",     "pose",  "start",     "rate",       "radius", "omega",   "phase",
+       "x_c",      "y_c",   "z0",        "climb_rate", "phi",    "theta",   "psi0",
+       "psi_rate", "speed", "amplitude", "x0",         "y0",     "heading", "psi_amplitude"});
   const Entry& type = probe.require("type", te.line);
   Trajectory<double> tr;
   const int kind = r.choice(type, {"setpoint", "line", "helix", "planar_sine"});
@@ -443,9 +511,9 @@ Trajectory<double> readTrajectory(const Reader& r, const Entry& te) {
     }
     default: {
       tr.type = TrajectoryType::kPlanarSine;
-      const Map m(r, te.value, te.key, te.line,
-                  {"type", "speed", "amplitude", "omega", "x0", "y0", "z0", "heading",
-                   "psi_amplitude"});
+      const Map m(
+          r, te.value, te.key, te.line,
+          {"type", "speed", "amplitude", "omega", "x0", "y0", "z0", "heading", "psi_amplitude"});
       PlanarSineParams<double>& s = tr.sine;
       num(m, "speed", s.speed, kMaxSpeed);
       num(m, "amplitude", s.amplitude, kMaxPosition);
@@ -520,25 +588,25 @@ ControllerParams<double> readController(const Reader& r, ControllerKind kind, co
   if (section) {
     const bool ismc = kind == ControllerKind::kEdlismc || kind == ControllerKind::kDlismc;
     if (ismc && kind == ControllerKind::kEdlismc)
-      m = std::make_unique<Map>(r, section->value, section->key, section->line,
-                                std::initializer_list<const char*>{
-                                    "preset", "location", "speed", "compensate_reaction_torque",
-                                    "nu_d_dot", "coupling", "anti_windup", "cos_theta_min",
-                                    "trigger"});
+      m = std::make_unique<Map>(
+          r, section->value, section->key, section->line,
+          std::initializer_list<const char*>{"preset", "location", "speed",
+                                             "compensate_reaction_torque", "nu_d_dot", "coupling",
+                                             "anti_windup", "cos_theta_min", "trigger"});
     else if (ismc)
       m = std::make_unique<Map>(r, section->value, section->key, section->line,
                                 std::initializer_list<const char*>{
                                     "preset", "location", "speed", "compensate_reaction_torque",
                                     "nu_d_dot", "coupling", "anti_windup", "cos_theta_min"});
     else if (kind == ControllerKind::kPid)
-      m = std::make_unique<Map>(r, section->value, section->key, section->line,
-                                std::initializer_list<const char*>{"preset", "kp", "ki", "kd",
-                                                                   "cos_theta_min"});
+      m = std::make_unique<Map>(
+          r, section->value, section->key, section->line,
+          std::initializer_list<const char*>{"preset", "kp", "ki", "kd", "cos_theta_min"});
     else
-      m = std::make_unique<Map>(r, section->value, section->key, section->line,
-                                std::initializer_list<const char*>{
-                                    "preset", "kp_location", "ki_location", "kp_speed",
-                                    "ki_speed", "cos_theta_min"});
+      m = std::make_unique<Map>(
+          r, section->value, section->key, section->line,
+          std::initializer_list<const char*>{"preset", "kp_location", "ki_location", "kp_speed",
+                                             "ki_speed", "cos_theta_min"});
     preset = m->find("preset");
   }
   ControllerParams<double> p = presetParams(r, kind, preset);
@@ -551,12 +619,14 @@ ControllerParams<double> readController(const Reader& r, ControllerKind kind, co
       p.cos_theta_min = r.number(*e);
       fields.add("cos_theta_min", Loc{e->line, e->key});
     }
-    if (const Entry* e = m->find("location")) readIsmcLoop(r, *e, p.ismc.location, fields, "ismc.location.");
+    if (const Entry* e = m->find("location"))
+      readIsmcLoop(r, *e, p.ismc.location, fields, "ismc.location.");
     if (const Entry* e = m->find("speed")) readIsmcLoop(r, *e, p.ismc.speed, fields, "ismc.speed.");
     if (const Entry* e = m->find("compensate_reaction_torque"))
       p.ismc.compensate_reaction_torque = r.boolean(*e);
     if (const Entry* e = m->find("nu_d_dot"))
-      p.ismc.nu_d_dot = static_cast<NuDotDesiredSource>(r.choice(*e, {"analytic", "backward_difference"}));
+      p.ismc.nu_d_dot =
+          static_cast<NuDotDesiredSource>(r.choice(*e, {"analytic", "backward_difference"}));
     if (const Entry* e = m->find("coupling"))
       p.ismc.coupling = static_cast<CouplingAcceleration>(r.choice(*e, {"commanded", "measured"}));
     if (const Entry* e = m->find("anti_windup"))
@@ -591,18 +661,25 @@ Scenario readDocument(const Reader& r, const YAML::Node& root) {
   Scenario sc;
   sc.file = r.file();
   const Map m(r, root, "", 1,
-              {"name", "description", "duration", "control_period", "thrust_limit",
-               "cos_theta_min", "initial_state", "disturbance", "trajectory", "vehicle",
-               "controller_model", "controllers", "solver", "claims"});
+              {"name", "description", "duration", "control_period", "thrust_limit", "cos_theta_min",
+               "initial_state", "disturbance", "trajectory", "vehicle", "controller_model",
+               "controllers", "solver", "claims"});
   FieldMap shared;  // scenario-wide values as validate(ControllerParams) names them
 
   const Entry& name = m.require("name", 1);
   sc.name = r.string(name);
-  static const std::regex kNameRe(R"(^[A-Za-z0-9_][A-Za-z0-9_.-]*$)");
   if (static_cast<double>(sc.name.size()) > kMaxNameLength)
     r.fail(name, "longer than " + fmt(kMaxNameLength) + " characters");
-  if (!std::regex_match(sc.name, kNameRe))
-    r.fail(name, "must be a folder name: letters, digits, '_', '-', '.', not starting with '.' or '-'");
+  auto nameChar = [](char c, bool first) {
+    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' ||
+           (!first && (c == '.' || c == '-'));
+  };
+  bool good_name = !sc.name.empty();
+  for (std::size_t k = 0; k < sc.name.size(); ++k)
+    good_name = good_name && nameChar(sc.name[k], k == 0);
+  if (!good_name)
+    r.fail(name,
+           "must be a folder name: letters, digits, '_', '-', '.', not starting with '.' or '-'");
   if (const Entry* e = m.find("description")) sc.description = r.string(*e);
 
   if (const Entry* e = m.find("control_period")) {
@@ -643,8 +720,10 @@ Scenario readDocument(const Reader& r, const YAML::Node& root) {
     const Map d(r, e->value, e->key, e->line, {"amplitude", "omega", "phase"});
     if (const Entry* x = d.find("amplitude"))
       sc.disturbance.amplitude = r.vec6(*x, true, nullptr, &kForceRange);
-    if (const Entry* x = d.find("omega")) sc.disturbance.omega = r.vec6(*x, true, nullptr, &kRateRange);
-    if (const Entry* x = d.find("phase")) sc.disturbance.phase = r.vec6(*x, true, nullptr, &kAngleRange);
+    if (const Entry* x = d.find("omega"))
+      sc.disturbance.omega = r.vec6(*x, true, nullptr, &kRateRange);
+    if (const Entry* x = d.find("phase"))
+      sc.disturbance.phase = r.vec6(*x, true, nullptr, &kAngleRange);
   }
 
   sc.trajectory = readTrajectory(r, m.require("trajectory", 1));
@@ -671,24 +750,29 @@ Scenario readDocument(const Reader& r, const YAML::Node& root) {
   // validate(ControllerParams) may name model fields "model.<field>".
   for (const char* k : kVehicleKeys) {
     const std::string f = k;
-    if (const Loc* l = model_fields.find(f, -1)) shared.add("model." + f, *l);
-    else if (const Loc* pl = plant_fields.find(f, -1)) shared.add("model." + f, *pl);
+    if (const Loc* l = model_fields.find(f, -1))
+      shared.add("model." + f, *l);
+    else if (const Loc* pl = plant_fields.find(f, -1))
+      shared.add("model." + f, *pl);
   }
 
   const Entry* ctrls = m.find("controllers");
   std::unique_ptr<Map> cm;
   if (ctrls)
-    cm = std::make_unique<Map>(r, ctrls->value, ctrls->key, ctrls->line,
-                               std::initializer_list<const char*>{"edlismc", "dlismc", "pid", "dlpid"});
+    cm = std::make_unique<Map>(
+        r, ctrls->value, ctrls->key, ctrls->line,
+        std::initializer_list<const char*>{"edlismc", "dlismc", "pid", "dlpid"});
   for (ControllerKind kind : kAllControllers) {
     const Entry* section = cm ? cm->find(controllerKindName(kind)) : nullptr;
-    sc.controllers[static_cast<std::size_t>(kind)] = readController(r, kind, section, sc, model, shared);
+    sc.controllers[static_cast<std::size_t>(kind)] =
+        readController(r, kind, section, sc, model, shared);
   }
 
   if (const Entry* e = m.find("solver")) {
     const Map s(r, e->value, e->key, e->line, {"method", "rtol", "atol", "max_steps"});
     if (const Entry* x = s.find("method"))
-      sc.solver.method = r.choice(*x, {"adams", "bdf"}) == 0 ? SolverMethod::kAdams : SolverMethod::kBdf;
+      sc.solver.method =
+          r.choice(*x, {"adams", "bdf"}) == 0 ? SolverMethod::kAdams : SolverMethod::kBdf;
     if (const Entry* x = s.find("rtol")) {
       sc.solver.rtol = r.positive(*x);
       if (sc.solver.rtol < 1e-14 || sc.solver.rtol > 1e-2) r.fail(*x, "must be in [1e-14, 1e-2]");
@@ -711,7 +795,8 @@ Scenario readDocument(const Reader& r, const YAML::Node& root) {
         {"angle_rad", &sc.claims.angle_rad},
         {"linear_velocity_mps", &sc.claims.linear_velocity_mps},
         {"angular_velocity_radps", &sc.claims.angular_velocity_radps}};
-    for (const auto& [key, target] : items) *target = r.positive(c.require(key, e->line), kMaxPosition);
+    for (const auto& [key, target] : items)
+      *target = r.positive(c.require(key, e->line), kMaxPosition);
     sc.has_claims = true;
   }
   return sc;
@@ -728,7 +813,8 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& file) {
   try {
     root = YAML::Load(yaml_text);
   } catch (const YAML::Exception& e) {
-    throw ScenarioError(file + ":" + lineOf(e.mark) + ": key '(document)': YAML syntax error: " + printable(e.msg));
+    throw ScenarioError(file + ":" + lineOf(e.mark) +
+                        ": key '(document)': YAML syntax error: " + printable(e.msg));
   } catch (const std::exception& e) {
     throw ScenarioError(file + ":1: key '(document)': YAML reader failed: " + printable(e.what()));
   }

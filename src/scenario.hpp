@@ -20,9 +20,9 @@ enum class SolverMethod { kAdams, kBdf };
 /// CVODE settings (docs/simulator.md explains the default).
 struct SolverOptions {
   SolverMethod method = SolverMethod::kAdams;
-  double rtol = 1e-8;       ///< relative tolerance [-]
-  double atol = 1e-9;       ///< absolute tolerance on every state [m, rad, m/s, rad/s]
-  long max_steps = 20000;   ///< steps allowed per control period
+  double rtol = 1e-8;      ///< relative tolerance [-]
+  double atol = 1e-9;      ///< absolute tolerance on every state [m, rad, m/s, rad/s]
+  long max_steps = 20000;  ///< steps allowed per control period
 };
 
 /// tau_d,i(t) = amplitude_i sin(omega_i t + phase_i) per body channel, Sec. 5.1.
@@ -50,19 +50,19 @@ inline constexpr std::array<ControllerKind, 4> kAllControllers = {
 
 /// Everything one scenario file specifies, already validated.
 struct Scenario {
-  std::string file;          ///< path it was read from
-  std::string name;          ///< output folder name
+  std::string file;  ///< path it was read from
+  std::string name;  ///< output folder name
   std::string description;
-  double duration = 100;       ///< [s]
-  double control_period = 0.1; ///< T [s]
-  int samples = 1000;          ///< duration / T
-  double thrust_limit = 200;   ///< [N, N m]
-  double cos_theta_min = 1e-3; ///< plant gimbal-lock guard on |cos theta| [-]
-  Vec6 eta0 = Vec6::Zero();    ///< [m, rad]
-  Vec6 nu0 = Vec6::Zero();     ///< [m/s, rad/s]
+  double duration = 100;        ///< [s]
+  double control_period = 0.1;  ///< T [s]
+  int samples = 1000;           ///< duration / T
+  double thrust_limit = 200;    ///< [N, N m]
+  double cos_theta_min = 1e-3;  ///< plant gimbal-lock guard on |cos theta| [-]
+  Vec6 eta0 = Vec6::Zero();     ///< [m, rad]
+  Vec6 nu0 = Vec6::Zero();      ///< [m/s, rad/s]
   Disturbance disturbance;
   Trajectory<double> trajectory;
-  VehicleParams<double> plant;                     ///< the simulated vehicle
+  VehicleParams<double> plant;                          ///< the simulated vehicle
   std::array<ControllerParams<double>, 4> controllers;  ///< indexed by ControllerKind
   SolverOptions solver;
   bool has_claims = false;  ///< a `claims:` block was given

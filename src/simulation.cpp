@@ -21,15 +21,20 @@ namespace fs = std::filesystem;
 namespace {
 
 const char* const kEta[6] = {"x[m]", "y[m]", "z[m]", "phi[rad]", "theta[rad]", "psi[rad]"};
-const char* const kEtaD[6] = {"x_d[m]", "y_d[m]", "z_d[m]", "phi_d[rad]", "theta_d[rad]", "psi_d[rad]"};
+const char* const kEtaD[6] = {"x_d[m]",     "y_d[m]",       "z_d[m]",
+                              "phi_d[rad]", "theta_d[rad]", "psi_d[rad]"};
 const char* const kNu[6] = {"u[m/s]", "v[m/s]", "w[m/s]", "p[rad/s]", "q[rad/s]", "r[rad/s]"};
-const char* const kNuD[6] = {"u_d[m/s]", "v_d[m/s]", "w_d[m/s]", "p_d[rad/s]", "q_d[rad/s]", "r_d[rad/s]"};
-const char* const kTau[6] = {"tau_u[N]", "tau_v[N]", "tau_w[N]", "tau_p[Nm]", "tau_q[Nm]", "tau_r[Nm]"};
-const char* const kSent[6] = {"sent_u[N]", "sent_v[N]", "sent_w[N]", "sent_p[Nm]", "sent_q[Nm]", "sent_r[Nm]"};
+const char* const kNuD[6] = {"u_d[m/s]",   "v_d[m/s]",   "w_d[m/s]",
+                             "p_d[rad/s]", "q_d[rad/s]", "r_d[rad/s]"};
+const char* const kTau[6] = {"tau_u[N]",  "tau_v[N]",  "tau_w[N]",
+                             "tau_p[Nm]", "tau_q[Nm]", "tau_r[Nm]"};
+const char* const kSent[6] = {"sent_u[N]",  "sent_v[N]",  "sent_w[N]",
+                              "sent_p[Nm]", "sent_q[Nm]", "sent_r[Nm]"};
 const char* const kTrig[6] = {"trig_u", "trig_v", "trig_w", "trig_p", "trig_q", "trig_r"};
 const char* const kSLoc[6] = {"S_x", "S_y", "S_z", "S_phi", "S_theta", "S_psi"};
 const char* const kSSpd[6] = {"S_u", "S_v", "S_w", "S_p", "S_q", "S_r"};
-const char* const kENu[6] = {"e_u[m/s]", "e_v[m/s]", "e_w[m/s]", "e_p[rad/s]", "e_q[rad/s]", "e_r[rad/s]"};
+const char* const kENu[6] = {"e_u[m/s]",   "e_v[m/s]",   "e_w[m/s]",
+                             "e_p[rad/s]", "e_q[rad/s]", "e_r[rad/s]"};
 const char* const kChannel[6] = {"u", "v", "w", "p", "q", "r"};
 
 /// Accumulates one 3-axis error figure.
@@ -112,9 +117,10 @@ RunResult runScenario(const Scenario& sc, ControllerKind kind, const RunOptions&
     res.min_abs_cos_theta = std::min(res.min_abs_cos_theta, abs_cos);
     if (abs_cos < kCosThetaWarning && res.theta_warning_time < 0) {
       res.theta_warning_time = t;
-      res.warnings.push_back("attitude near the Euler-angle singularity: theta = " + std::to_string(eta(4)) +
-                             " rad is within 10 deg of +-90 deg (|cos theta| = " + std::to_string(abs_cos) +
-                             ") at t = " + std::to_string(t) + " s");
+      res.warnings.push_back(
+          "attitude near the Euler-angle singularity: theta = " + std::to_string(eta(4)) +
+          " rad is within 10 deg of +-90 deg (|cos theta| = " + std::to_string(abs_cos) +
+          ") at t = " + std::to_string(t) + " s");
     }
 
     pos.add(t, e.head<3>(), final_start);
@@ -145,14 +151,16 @@ RunResult runScenario(const Scenario& sc, ControllerKind kind, const RunOptions&
                              " s: the controller rejected it and held its last valid command");
     }
     if (st.attitude == AttitudeStatus::kNearGimbalLock) {
-      failRun(res, t, "attitude reached the controller's gimbal-lock guard at t = " + std::to_string(t) +
-                          " s (theta = " + std::to_string(eta(4)) + " rad)");
+      failRun(res, t,
+              "attitude reached the controller's gimbal-lock guard at t = " + std::to_string(t) +
+                  " s (theta = " + std::to_string(eta(4)) + " rad)");
       break;
     }
     const AdvanceResult adv = plant.advance(t, (k + 1) * T, tau, x);
     if (!adv.ok) {
-      failRun(res, t, adv.message + " while integrating [" + std::to_string(t) + ", " +
-                          std::to_string((k + 1) * T) + "] s");
+      failRun(res, t,
+              adv.message + " while integrating [" + std::to_string(t) + ", " +
+                  std::to_string((k + 1) * T) + "] s");
       break;
     }
     res.final_time = (k + 1) * T;
@@ -193,7 +201,9 @@ nlohmann::ordered_json summaryJson(const Scenario& sc, const RunResult& run) {
   }
   j["triggers"] = trig;
   j["trigger_interval_s"] = intervals;
-  auto fig = [](const ErrorFigure& f) { return ordered_json{{"rms", f.rms}, {"final_max", f.final_max}}; };
+  auto fig = [](const ErrorFigure& f) {
+    return ordered_json{{"rms", f.rms}, {"final_max", f.final_max}};
+  };
   j["errors"] = {{"position_m", fig(run.position)},
                  {"angle_rad", fig(run.angle)},
                  {"linear_velocity_mps", fig(run.linear_velocity)},
@@ -216,12 +226,13 @@ nlohmann::ordered_json summaryJson(const Scenario& sc, const RunResult& run) {
   std::vector<double> nu(run.final_state.data() + 6, run.final_state.data() + 12);
   j["final_state"] = {{"t_s", run.final_time}, {"eta", eta}, {"nu", nu}};
   j["controller_rejected_samples"] = run.rejected_samples;
-  j["first_rejected_time_s"] = run.first_rejected_time < 0 ? ordered_json() : ordered_json(run.first_rejected_time);
-  j["attitude"] = {{"min_abs_cos_theta", run.min_abs_cos_theta},
-                   {"near_singularity", run.theta_warning_time >= 0},
-                   {"first_near_singularity_time_s", run.theta_warning_time < 0
-                                                          ? ordered_json()
-                                                          : ordered_json(run.theta_warning_time)}};
+  j["first_rejected_time_s"] =
+      run.first_rejected_time < 0 ? ordered_json() : ordered_json(run.first_rejected_time);
+  j["attitude"] = {
+      {"min_abs_cos_theta", run.min_abs_cos_theta},
+      {"near_singularity", run.theta_warning_time >= 0},
+      {"first_near_singularity_time_s",
+       run.theta_warning_time < 0 ? ordered_json() : ordered_json(run.theta_warning_time)}};
   j["warnings"] = run.warnings;
   j["scenario_file"] = sc.file;
   return j;
@@ -260,15 +271,16 @@ void writeRunFiles(const Scenario& sc, const RunResult& run, const fs::path& dir
   std::ofstream js(dir / "summary.json");
   if (!js) throw std::runtime_error("cannot write " + (dir / "summary.json").string());
   // replace: a scenario path that is not UTF-8 must not make the writer throw.
-  js << summaryJson(sc, run).dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << '\n';
+  js << summaryJson(sc, run).dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace)
+     << '\n';
   if (!js) throw std::runtime_error("error writing " + (dir / "summary.json").string());
 }
 
 void writeFileAtomically(const fs::path& path, const std::string& content) {
   static std::atomic<unsigned> counter{0};
   const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
-  const fs::path tmp = dir / ("." + path.filename().string() + ".tmp." + std::to_string(::getpid()) +
-                              "." + std::to_string(counter++));
+  const fs::path tmp = dir / ("." + path.filename().string() + ".tmp." +
+                              std::to_string(::getpid()) + "." + std::to_string(counter++));
   try {
     {
       std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
@@ -288,7 +300,7 @@ void writeFileAtomically(const fs::path& path, const std::string& content) {
 fs::path writeRunAtomically(const Scenario& sc, const RunResult& run, const fs::path& out_root,
                             const BeforeCommitHook& before_commit) {
   const fs::path parent = out_root / sc.name;
-  const fs::path final_dir = parent / run.controller;
+  fs::path final_dir = parent / run.controller;  // not const: returned by move
   const std::string tag = std::to_string(::getpid());
   const fs::path tmp = parent / ("." + run.controller + ".tmp." + tag);
   const fs::path old = parent / ("." + run.controller + ".old." + tag);
@@ -303,7 +315,8 @@ fs::path writeRunAtomically(const Scenario& sc, const RunResult& run, const fs::
   } catch (...) {
     std::error_code ec;
     fs::remove_all(tmp, ec);
-    if (!fs::exists(final_dir, ec) && fs::exists(old, ec)) fs::rename(old, final_dir, ec);  // put it back
+    if (!fs::exists(final_dir, ec) && fs::exists(old, ec))
+      fs::rename(old, final_dir, ec);  // put it back
     throw;
   }
   return final_dir;

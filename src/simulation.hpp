@@ -56,7 +56,7 @@ struct RunResult {
   std::string scenario;
   std::string controller;
   bool ok = true;
-  double failure_time = 0;   ///< [s]
+  double failure_time = 0;  ///< [s]
   std::string failure_message;
   std::vector<SampleRow> rows;
   Vec12 final_state = Vec12::Zero();  ///< x at the last time reached
@@ -66,26 +66,29 @@ struct RunResult {
   std::array<double, 6> saturated_fraction{};
   ErrorFigure position, angle, linear_velocity, angular_velocity;
   SolverStats solver;
-  double wall_s = 0;   ///< wall time of the simulation loop (no file output) [s]
+  double wall_s = 0;                   ///< wall time of the simulation loop (no file output) [s]
   std::size_t samples = 0;             ///< control samples taken (= rows.size() with keep_rows)
   std::uint32_t rejected_samples = 0;  ///< samples the controller rejected (non-finite input)
   double first_rejected_time = -1;     ///< [s]; -1 when none
   double min_abs_cos_theta = 1;        ///< smallest |cos theta| of the true state [-]
-  double theta_warning_time = -1;      ///< first t with |cos theta| < kCosThetaWarning [s]; -1 when none
-  std::vector<std::string> warnings;   ///< non-fatal events, one line each
+  double theta_warning_time =
+      -1;  ///< first t with |cos theta| < kCosThetaWarning [s]; -1 when none
+  std::vector<std::string> warnings;  ///< non-fatal events, one line each
 };
 
 /// The window of the final_max figures [s], as in the paper's convergence claims.
 inline constexpr double kFinalWindow = 20.0;
 
 /// Runs one controller on one scenario. Never throws for numerical failure (see ok).
-RunResult runScenario(const Scenario& scenario, ControllerKind kind, const RunOptions& options = {});
+RunResult runScenario(const Scenario& scenario, ControllerKind kind,
+                      const RunOptions& options = {});
 
 /// summary.json content.
 nlohmann::ordered_json summaryJson(const Scenario& scenario, const RunResult& run);
 
 /// Writes timeseries.csv and summary.json into `dir` (created).
-void writeRunFiles(const Scenario& scenario, const RunResult& run, const std::filesystem::path& dir);
+void writeRunFiles(const Scenario& scenario, const RunResult& run,
+                   const std::filesystem::path& dir);
 
 /// Called with the temporary folder after both files are written, before the rename (tests
 /// inject failures here).

@@ -86,8 +86,10 @@ TEST_CASE("bad input: parseScenario names the file, the line and the key", "[sim
   }
 }
 
-TEST_CASE("bad input: uuvsim run exits 2 with the message and writes nothing", "[sim][badinput][cli]") {
-  const fs::path box = fs::temp_directory_path() / ("uuvsim_badinput_" + std::to_string(::getpid()));
+TEST_CASE("bad input: uuvsim run exits 2 with the message and writes nothing",
+          "[sim][badinput][cli]") {
+  const fs::path box =
+      fs::temp_directory_path() / ("uuvsim_badinput_" + std::to_string(::getpid()));
   fs::remove_all(box);
   fs::create_directories(box);
   for (const Row& r : readTable()) {

@@ -34,7 +34,8 @@ struct Sandbox {
 /// Runs uuvsim with `args` in `cwd`; returns the exit code, output in `log`.
 int uuvsim(const fs::path& cwd, const std::string& args, std::string& log) {
   const fs::path out = cwd / "log.txt";
-  const std::string cmd = "cd '" + cwd.string() + "' && '" + UUVSIM_EXE + "' " + args + " > '" + out.string() + "' 2>&1";
+  const std::string cmd = "cd '" + cwd.string() + "' && '" + UUVSIM_EXE + "' " + args + " > '" +
+                          out.string() + "' 2>&1";
   const int status = std::system(cmd.c_str());
   std::ifstream in(out);
   std::stringstream ss;
@@ -101,8 +102,8 @@ TEST_CASE("uuvsim: a run writes summary and CSV atomically", "[sim][cli]") {
     CHECK(j["samples"] == 20);
     CHECK(j["controller"] == c);
     CHECK(j["scenario"] == "small");
-    for (const char* k : {"duration_s", "control_period_s", "triggers", "trigger_interval_s", "errors",
-                          "saturated_fraction", "solver"})
+    for (const char* k : {"duration_s", "control_period_s", "triggers", "trigger_interval_s",
+                          "errors", "saturated_fraction", "solver"})
       CHECK(j.contains(k));
   }
   CHECK_FALSE(fs::exists(box.dir / "out" / "small" / "dlpid"));
@@ -116,7 +117,8 @@ TEST_CASE("uuvsim: a run writes summary and CSV atomically", "[sim][cli]") {
   CHECK(entries == 2);
 }
 
-TEST_CASE("uuvsim: a numerical failure keeps the CSV, marks the summary and exits non-zero", "[sim][cli]") {
+TEST_CASE("uuvsim: a numerical failure keeps the CSV, marks the summary and exits non-zero",
+          "[sim][cli]") {
   Sandbox box("fail");
   box.write("fail.yaml", kGood + "solver: {max_steps: 3}\n");  // CVODE: too much work
   std::string log;
@@ -137,7 +139,8 @@ TEST_CASE("uuvsim: a numerical failure keeps the CSV, marks the summary and exit
   CHECK(lines == 2);  // header + the sample at t = 0
 }
 
-TEST_CASE("uuvsim: a run killed at any moment leaves no complete-looking output", "[sim][cli][output]") {
+TEST_CASE("uuvsim: a run killed at any moment leaves no complete-looking output",
+          "[sim][cli][output]") {
   // 50 000 samples (about 1 s of simulation, then a 37 MB CSV), killed with SIGKILL at
   // several moments, during the simulation and during the writing. Invariant:
   // out/long/pid is absent, or it is complete (the summary parses, the CSV has every row).
@@ -150,8 +153,10 @@ TEST_CASE("uuvsim: a run killed at any moment leaves no complete-looking output"
     fs::remove_all(box.dir / "out");
     std::string log;
     if (*delay)
-      uuvsim(box.dir, std::string("run long.yaml -c pid --out out & p=$!; sleep ") + delay +
-                          "; kill -9 $p 2>/dev/null; wait $p", log);
+      uuvsim(box.dir,
+             std::string("run long.yaml -c pid --out out & p=$!; sleep ") + delay +
+                 "; kill -9 $p 2>/dev/null; wait $p",
+             log);
     else
       uuvsim(box.dir, "run long.yaml -c pid --out out", log);  // not killed: must be complete
     const fs::path d = box.dir / "out" / "long" / "pid";

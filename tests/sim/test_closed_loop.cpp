@@ -33,11 +33,20 @@ struct Thresholds {
   double trigger_ratio;
 };
 
-// THE PAPER'S CLAIMS (Sec. 5.2.1-5.2.2) for EDLISMC, and the event-trigger target.
-const Thresholds kPaperClaims[] = {
-    {"scenario1", 0.05, 0.005, 0.2, 0.02, 0.20},
-    {"scenario2", 0.05, 0.01, 0.2, 0.05, 0.20},
-};
+// THE PAPER'S CLAIMS (Sec. 5.2.1-5.2.2) for EDLISMC: the `claims:` block of each scenario
+// file (one place, also used by uuvsim montecarlo), and the event-trigger target.
+constexpr double kTriggerTarget = 0.20;
+
+Thresholds paperClaims(const char* scenario) {
+  const Scenario sc = loadScenario(kDir + scenario + ".yaml");
+  REQUIRE(sc.has_claims);
+  return Thresholds{scenario,
+                    sc.claims.position_m,
+                    sc.claims.angle_rad,
+                    sc.claims.linear_velocity_mps,
+                    sc.claims.angular_velocity_radps,
+                    kTriggerTarget};
+}
 
 // WHAT THE DEFAULT GAINS REACH for every controller (measured with
 // `uuvsim run scenarios/scenario1.yaml scenarios/scenario2.yaml`, then a margin): these catch
@@ -78,10 +87,10 @@ double triggerRatio(const RunResult& r) {
 }
 
 void checkAgainst(const RunResult& r, const Thresholds& t) {
-  INFO(r.scenario << " " << r.controller << ": final_max position " << r.position.final_max << " m, angle "
-                  << r.angle.final_max << " rad, linear velocity " << r.linear_velocity.final_max
-                  << " m/s, angular velocity " << r.angular_velocity.final_max << " rad/s, trigger ratio "
-                  << triggerRatio(r));
+  INFO(r.scenario << " " << r.controller << ": final_max position " << r.position.final_max
+                  << " m, angle " << r.angle.final_max << " rad, linear velocity "
+                  << r.linear_velocity.final_max << " m/s, angular velocity "
+                  << r.angular_velocity.final_max << " rad/s, trigger ratio " << triggerRatio(r));
   CHECK(r.ok);
   CHECK(r.position.final_max <= t.position_m);
   CHECK(r.angle.final_max <= t.angle_rad);
@@ -90,7 +99,8 @@ void checkAgainst(const RunResult& r, const Thresholds& t) {
   CHECK(triggerRatio(r) <= t.trigger_ratio);
 }
 
-std::vector<std::vector<std::string>> readCsv(const fs::path& file, std::vector<std::string>& header) {
+std::vector<std::vector<std::string>> readCsv(const fs::path& file,
+                                              std::vector<std::string>& header) {
   std::ifstream in(file);
   std::string line;
   std::vector<std::vector<std::string>> rows;
@@ -109,16 +119,19 @@ std::vector<std::vector<std::string>> readCsv(const fs::path& file, std::vector<
 }  // namespace
 
 TEST_CASE("closed loop: EDLISMC meets the paper's claims", "[sim][closed_loop][paper]") {
-  for (const Thresholds& t : kPaperClaims) checkAgainst(cachedRun(t.scenario, ControllerKind::kEdlismc), t);
+  for (const char* s : {"scenario1", "scenario2"})
+    checkAgainst(cachedRun(s, ControllerKind::kEdlismc), paperClaims(s));
 }
 
-TEST_CASE("closed loop: every controller reaches what the current gains reach", "[sim][closed_loop]") {
+TEST_CASE("closed loop: every controller reaches what the current gains reach",
+          "[sim][closed_loop]") {
   for (const Reached& r : kReached) checkAgainst(cachedRun(r.scenario, r.kind), r.t);
 }
 
 TEST_CASE("closed loop: time-triggered controllers transmit every sample", "[sim][closed_loop]") {
   for (const char* s : {"scenario1", "scenario2"}) {
-    for (ControllerKind k : {ControllerKind::kDlismc, ControllerKind::kPid, ControllerKind::kDlpid}) {
+    for (ControllerKind k :
+         {ControllerKind::kDlismc, ControllerKind::kPid, ControllerKind::kDlpid}) {
       const RunResult& r = cachedRun(s, k);
       REQUIRE(r.rows.size() == 1000u);
       for (int n : r.triggers) CHECK(n == 1000);
@@ -135,7 +148,8 @@ TEST_CASE("closed loop: time-triggered controllers transmit every sample", "[sim
   }
 }
 
-TEST_CASE("closed loop: summary trigger counts equal the flags in the CSV", "[sim][closed_loop][output]") {
+TEST_CASE("closed loop: summary trigger counts equal the flags in the CSV",
+          "[sim][closed_loop][output]") {
   const fs::path root = fs::temp_directory_path() / ("uuvsim_csv_" + std::to_string(::getpid()));
   fs::remove_all(root);
   const Scenario sc = loadScenario(kDir + "scenario1.yaml");
@@ -173,7 +187,8 @@ TEST_CASE("closed loop: summary trigger counts equal the flags in the CSV", "[si
   fs::remove_all(root);
 }
 
-TEST_CASE("plant: replayed thrust converges to 100 times tighter tolerances", "[sim][plant][convergence]") {
+TEST_CASE("plant: replayed thrust converges to 100 times tighter tolerances",
+          "[sim][plant][convergence]") {
   // Open loop: the sent thrust of the EDLISMC scenario-1 run replayed through the plant at
   // the scenario's tolerances and at tolerances 100 times tighter. Bound: 1e-6 on every
   // state at every sample (m, rad, m/s, rad/s) over the 100 s.
@@ -194,14 +209,16 @@ TEST_CASE("plant: replayed thrust converges to 100 times tighter tolerances", "[
     REQUIRE(pb.advance(t0, t1, run.rows[k].tau_sent, xb).ok);
     worst = std::max(worst, (xa - xb).cwiseAbs().maxCoeff());
   }
-  INFO("largest state difference " << worst << ", steps " << pa.stats().steps << " vs " << pb.stats().steps);
+  INFO("largest state difference " << worst << ", steps " << pa.stats().steps << " vs "
+                                   << pb.stats().steps);
   CHECK(worst < 1e-6);
   CHECK(pb.stats().steps > pa.stats().steps);
   // The replay reproduces the closed-loop run itself (same plant, same inputs).
   CHECK((xa - run.final_state).cwiseAbs().maxCoeff() < 1e-12);
 }
 
-TEST_CASE("closed loop: the default tolerances agree with 100 times tighter ones", "[sim][closed_loop][convergence]") {
+TEST_CASE("closed loop: the default tolerances agree with 100 times tighter ones",
+          "[sim][closed_loop][convergence]") {
   // Smooth closed loops: final state within 1e-5 (m, rad, m/s, rad/s) and error figures
   // within 1e-5 absolute. Sensitive closed loops are compared statistically (rms errors and
   // trigger ratio within 10 %): the event-triggered controller (a trigger decision flips
@@ -219,11 +236,12 @@ TEST_CASE("closed loop: the default tolerances agree with 100 times tighter ones
       REQUIRE(a.ok);
       REQUIRE(b.ok);
       const double dx = (a.final_state - b.final_state).cwiseAbs().maxCoeff();
-      INFO(name << " " << controllerKindName(k) << ": |final state difference| " << dx << ", position rms "
-                << a.position.rms << " vs " << b.position.rms << ", steps " << a.solver.steps << " vs "
-                << b.solver.steps);
+      INFO(name << " " << controllerKindName(k) << ": |final state difference| " << dx
+                << ", position rms " << a.position.rms << " vs " << b.position.rms << ", steps "
+                << a.solver.steps << " vs " << b.solver.steps);
       CHECK(b.solver.steps > a.solver.steps);
-      const bool sensitive = k == ControllerKind::kEdlismc || (name == "scenario2" && k == ControllerKind::kDlismc);
+      const bool sensitive =
+          k == ControllerKind::kEdlismc || (name == "scenario2" && k == ControllerKind::kDlismc);
       if (sensitive) {
         for (auto f : {&RunResult::position, &RunResult::angle, &RunResult::linear_velocity,
                        &RunResult::angular_velocity})

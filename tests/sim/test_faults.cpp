@@ -38,10 +38,12 @@ std::size_t at(double t) { return static_cast<std::size_t>(std::lround(t / 0.1))
 
 }  // namespace
 
-TEST_CASE("faults: a non-finite measurement is rejected and the last command held", "[sim][faults]") {
+TEST_CASE("faults: a non-finite measurement is rejected and the last command held",
+          "[sim][faults]") {
   const Scenario sc = parseScenario(kStation, "faults.yaml");
   for (ControllerKind kind : kAllControllers) {
-    for (const double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+    for (const double bad :
+         {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
       RunOptions opt;
       // The sensor fails for four samples, t = 1.0 .. 1.3 s: one channel of eta, or of nu.
       opt.measure = [bad](double t, Vec6& eta, Vec6& nu) {
@@ -114,11 +116,13 @@ TEST_CASE("faults: the controller's gimbal-lock guard stops the run", "[sim][fau
   const RunResult r = runScenario(parseScenario(text, "guard.yaml"), ControllerKind::kPid);
   CHECK_FALSE(r.ok);
   CHECK(r.failure_time == 0.0);
-  CHECK_THAT(r.failure_message, Contains("gimbal-lock guard at t = 0.0") && Contains("theta = 1.45"));
+  CHECK_THAT(r.failure_message,
+             Contains("gimbal-lock guard at t = 0.0") && Contains("theta = 1.45"));
   CHECK(r.rows.size() == 1u);
 }
 
-TEST_CASE("faults: a CVODE failure from absurd gains names the time and the flag", "[sim][faults]") {
+TEST_CASE("faults: a CVODE failure from absurd gains names the time and the flag",
+          "[sim][faults]") {
   // PID gains of 1e9 with a 1e6 N limit: bang-bang thrust tumbles the vehicle within 0.5 s.
   const std::string text =
       "name: absurd\nduration: 5\ncontrol_period: 0.1\nthrust_limit: 1e6\n"
@@ -130,14 +134,16 @@ TEST_CASE("faults: a CVODE failure from absurd gains names the time and the flag
   REQUIRE_FALSE(r.ok);
   CHECK(r.failure_time > 0.0);
   CHECK(r.failure_time < 1.0);
-  CHECK_THAT(r.failure_message, Contains("(CV_") && Contains(" at t = ") && Contains("while integrating"));
+  CHECK_THAT(r.failure_message,
+             Contains("(CV_") && Contains(" at t = ") && Contains("while integrating"));
   CHECK(r.rows.size() == at(r.failure_time) + 1);  // every sample up to the failing one
   const auto j = summaryJson(sc, r);
   CHECK(j["status"] == "failed");
   CHECK(j["failure"]["time_s"].get<double>() == r.failure_time);
 }
 
-TEST_CASE("faults: a writer that fails before the rename leaves the older result", "[sim][faults][output]") {
+TEST_CASE("faults: a writer that fails before the rename leaves the older result",
+          "[sim][faults][output]") {
   const fs::path root = fs::temp_directory_path() / ("uuvsim_commit_" + std::to_string(::getpid()));
   fs::remove_all(root);
   const Scenario sc = parseScenario(kStation, "faults.yaml");

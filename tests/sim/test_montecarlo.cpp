@@ -26,7 +26,8 @@ namespace {
 const std::string kScenario1 = std::string(UUVTRACK_SOURCE_DIR) + "/scenarios/scenario1.yaml";
 
 int uuvsim(const fs::path& cwd, const std::string& args) {
-  const std::string cmd = "cd '" + cwd.string() + "' && '" + UUVSIM_EXE + "' " + args + " > log.txt 2>&1";
+  const std::string cmd =
+      "cd '" + cwd.string() + "' && '" + UUVSIM_EXE + "' " + args + " > log.txt 2>&1";
   const int status = std::system(cmd.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
@@ -52,8 +53,8 @@ TEST_CASE("montecarlo: 1 shard and 4 merged shards give the same summary", "[sim
   REQUIRE(uuvsim(box, common + "--jobs 2 --out full.json") == 0);
   REQUIRE(uuvsim(box, common + "--jobs 1 --out full_j1.json") == 0);
   for (int i = 1; i <= 4; ++i)
-    REQUIRE(uuvsim(box, common + "--jobs 2 --shard " + std::to_string(i) + "/4 --out s" + std::to_string(i) +
-                            ".json") == 0);
+    REQUIRE(uuvsim(box, common + "--jobs 2 --shard " + std::to_string(i) + "/4 --out s" +
+                            std::to_string(i) + ".json") == 0);
   REQUIRE(uuvsim(box, "merge s3.json s1.json s4.json s2.json --out merged.json") == 0);
 
   const nlohmann::json full = load(box / "full.json");
@@ -81,8 +82,8 @@ TEST_CASE("montecarlo: 1 shard and 4 merged shards give the same summary", "[sim
 
   // Overlapping shards and different configurations are refused.
   CHECK(uuvsim(box, "merge s1.json s1.json --out bad.json") == 2);
-  REQUIRE(uuvsim(box, "montecarlo '" + kScenario1 + "' --runs 8 --duration 3 --seed 8 --shard 2/4 --out other.json") ==
-          0);
+  REQUIRE(uuvsim(box, "montecarlo '" + kScenario1 +
+                          "' --runs 8 --duration 3 --seed 8 --shard 2/4 --out other.json") == 0);
   CHECK(uuvsim(box, "merge s1.json other.json --out bad.json") == 2);
   CHECK_FALSE(fs::exists(box / "bad.json"));
   // An incomplete merge is written but exits 1.
@@ -95,23 +96,26 @@ TEST_CASE("montecarlo: 1 shard and 4 merged shards give the same summary", "[sim
   fs::remove_all(box);
 }
 
-TEST_CASE("montecarlo: the summary counts claims and takes percentiles of the records", "[sim][montecarlo]") {
+TEST_CASE("montecarlo: the summary counts claims and takes percentiles of the records",
+          "[sim][montecarlo]") {
   const fs::path box = fs::temp_directory_path() / ("uuvsim_mc2_" + std::to_string(::getpid()));
   fs::remove_all(box);
   fs::create_directories(box);
-  REQUIRE(uuvsim(box, "montecarlo '" + kScenario1 + "' --runs 6 --seed 3 --duration 2 -c pid,edlismc --out a.json") ==
-          0);
+  REQUIRE(uuvsim(box, "montecarlo '" + kScenario1 +
+                          "' --runs 6 --seed 3 --duration 2 -c pid,edlismc --out a.json") == 0);
   const nlohmann::json doc = load(box / "a.json");
   const nlohmann::json& claims = doc["config"]["claims"];
   REQUIRE(claims["position_m"] == 0.05);  // from scenario1.yaml's claims: block
-  const char* figs[4] = {"position_m", "angle_rad", "linear_velocity_mps", "angular_velocity_radps"};
+  const char* figs[4] = {"position_m", "angle_rad", "linear_velocity_mps",
+                         "angular_velocity_radps"};
   for (const char* ctrl : {"pid", "edlismc"}) {
     int success = 0;
     std::vector<double> pos;
     for (const auto& r : doc["records"]) {
       if (r["controller"] != ctrl) continue;
       bool met = r["ok"].get<bool>();
-      for (const char* f : figs) met = met && r["final_max"][f].get<double>() <= claims[f].get<double>();
+      for (const char* f : figs)
+        met = met && r["final_max"][f].get<double>() <= claims[f].get<double>();
       CHECK(r["success"] == met);
       success += met;
       pos.push_back(r["final_max"]["position_m"].get<double>());
@@ -128,7 +132,8 @@ TEST_CASE("montecarlo: the summary counts claims and takes percentiles of the re
   fs::remove_all(box);
 }
 
-TEST_CASE("montecarlo: draws depend on (seed, run) only and stay in their ranges", "[sim][montecarlo]") {
+TEST_CASE("montecarlo: draws depend on (seed, run) only and stay in their ranges",
+          "[sim][montecarlo]") {
   MonteCarloConfig c;
   c.seed = 42;
   const RunDraws a = drawRun(c, 17);

@@ -69,7 +69,9 @@ TEST_CASE("plant: the disturbance is evaluated continuously inside a period", "[
   Vec12 x = Vec12::Zero();
   for (int k = 0; k < 50; ++k) REQUIRE(plant.advance(0.1 * k, 0.1 * (k + 1), Vec6::Zero(), x).ok);
   const double kk = v.dt2 / v.m0, t = 5.0;
-  auto wp = [&](double s) { return A / v.m0 * (kk * std::sin(om * s) - om * std::cos(om * s)) / (kk * kk + om * om); };
+  auto wp = [&](double s) {
+    return A / v.m0 * (kk * std::sin(om * s) - om * std::cos(om * s)) / (kk * kk + om * om);
+  };
   const double w = wp(t) - wp(0) * std::exp(-kk * t);
   CHECK(x(8) == Approx(w).epsilon(1e-7));
 }
@@ -113,7 +115,8 @@ TEST_CASE("plant: numerical failure is reported with the time and the CVODE flag
     const AdvanceResult r = plant.advance(3.0, 3.1, Vec6::Zero(), x);
     CHECK_FALSE(r.ok);
     CHECK(r.flag < 0);
-    CHECK_THAT(r.message, Catch::Matchers::Contains("gimbal-lock") && Catch::Matchers::Contains("t = 3.0") &&
+    CHECK_THAT(r.message, Catch::Matchers::Contains("gimbal-lock") &&
+                              Catch::Matchers::Contains("t = 3.0") &&
                               Catch::Matchers::Contains("RHSFUNC"));
   }
   SECTION("too much work") {

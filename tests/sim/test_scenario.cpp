@@ -18,11 +18,11 @@ constexpr double kPi = 3.14159265358979323846;
 
 // Line numbers below refer to this text (1-based).
 const std::string kBase =
-    "name: t\n"                  // 1
-    "duration: 10\n"             // 2
-    "control_period: 0.1\n"      // 3
-    "trajectory:\n"              // 4
-    "  type: setpoint\n"         // 5
+    "name: t\n"                      // 1
+    "duration: 10\n"                 // 2
+    "control_period: 0.1\n"          // 3
+    "trajectory:\n"                  // 4
+    "  type: setpoint\n"             // 5
     "  pose: [0, 0, 0, 0, 0, 0]\n";  // 6
 
 std::string errorOf(const std::string& text) {
@@ -91,7 +91,8 @@ TEST_CASE("scenario files: the paper's set-ups", "[sim][scenario]") {
   CHECK(sp.trajectory.setpoint.pose(5) == Approx(kPi / 4).epsilon(1e-15));
 }
 
-TEST_CASE("scenario overrides: presets, per-channel lists, vehicle and controller model", "[sim][scenario]") {
+TEST_CASE("scenario overrides: presets, per-channel lists, vehicle and controller model",
+          "[sim][scenario]") {
   const std::string text = kBase +
                            "vehicle: {m0: 150, reaction_torque: none}\n"
                            "controller_model: {m0: 140}\n"
@@ -117,7 +118,8 @@ TEST_CASE("scenario errors: a valid base text has none", "[sim][scenario]") {
   // The malformed files and the line and key each error must name are one table:
   // tests/badinput/cases.tsv, checked by tests/sim/test_badinput.cpp.
   CHECK(errorOf(kBase) == "(no error)");
-  CHECK(errorOf(replaceLine(kBase, 3, "control_period: 0")) == "bad.yaml:3: key 'control_period': must be > 0");
+  CHECK(errorOf(replaceLine(kBase, 3, "control_period: 0")) ==
+        "bad.yaml:3: key 'control_period': must be > 0");
 }
 
 TEST_CASE("scenario numbers may be written as multiples of pi", "[sim][scenario]") {
@@ -143,8 +145,11 @@ TEST_CASE("scenario claims: an optional block of four bounds", "[sim][scenario]"
 }
 
 TEST_CASE("scenario errors: messages never carry raw bytes", "[sim][scenario]") {
-  const std::string msg = errorOf(replaceLine(kBase, 3, std::string("control_period: \x01\x7f") + "\xc3\xa9"));
-  CHECK_THAT(msg, StartsWith("bad.yaml:3: key 'control_period': expected a number, got '\\x01\\x7f\\xc3\\xa9'"));
+  const std::string msg =
+      errorOf(replaceLine(kBase, 3, std::string("control_period: \x01\x7f") + "\xc3\xa9"));
+  CHECK_THAT(
+      msg, StartsWith(
+               "bad.yaml:3: key 'control_period': expected a number, got '\\x01\\x7f\\xc3\\xa9'"));
   const std::string long_value(100000, '7');
   CHECK(errorOf(replaceLine(kBase, 3, "control_period: " + long_value + "x")).size() < 400u);
 }

@@ -50,16 +50,19 @@ TEMPLATE_TEST_CASE("trajectory derivatives match central differences of eta_d", 
     const Trajectory<TestType>& ts = trajs_s[n];
     for (double t : {0.0, 3.7, 20.0, 41.3, 77.7, 99.9}) {
       const double h1 = 1e-3, h2 = 1e-2;
-      const Vector6<double> fd1 = (td.evaluate(t + h1).eta_d - td.evaluate(t - h1).eta_d) / (2 * h1);
+      const Vector6<double> fd1 =
+          (td.evaluate(t + h1).eta_d - td.evaluate(t - h1).eta_d) / (2 * h1);
       const Vector6<double> fd2 =
-          (td.evaluate(t + h2).eta_d - 2 * td.evaluate(t).eta_d + td.evaluate(t - h2).eta_d) / (h2 * h2);
+          (td.evaluate(t + h2).eta_d - 2 * td.evaluate(t).eta_d + td.evaluate(t - h2).eta_d) /
+          (h2 * h2);
       const Reference<TestType> r = ts.evaluate(static_cast<TestType>(t));
       for (int i = 0; i < 6; ++i) {
         INFO("trajectory " << n << " t = " << t << " component " << i);
         CHECK(static_cast<double>(r.eta_d_dot(i)) == Approx(fd1(i)).margin(tol));
         CHECK(static_cast<double>(r.eta_d_ddot(i)) == Approx(fd2(i)).margin(tol));
         CHECK(static_cast<double>(r.eta_d(i)) ==
-              Approx(td.evaluate(t).eta_d(i)).margin(std::is_same<TestType, float>::value ? 1e-4 : 1e-12));
+              Approx(td.evaluate(t).eta_d(i))
+                  .margin(std::is_same<TestType, float>::value ? 1e-4 : 1e-12));
       }
     }
   }

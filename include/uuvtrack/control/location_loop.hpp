@@ -20,7 +20,7 @@ namespace uuvtrack {
 ///     eta_dot* = eta_d_dot - (alpha2/alpha1) e - (eps/alpha1) sat(S),         eq. (15)-(17)
 ///     nu_d = J(eta)^-1 eta_dot*                                               eq. (18)-(23)
 ///
-/// Departures from the paper (docs/equations-control.md): h_0 has the minus sign restored
+/// Departures from the paper (docs/equations.md): h_0 has the minus sign restored
 /// (S_0 = 0); eq. (17) is read as -eps sat(S) = alpha1 e_dot + alpha2 e; nu_d uses J^-1
 /// instead of the row-by-row solution (18)-(23), which divides by cos(psi) terms and is
 /// singular at psi = +-pi/2; the integrator is discrete (forward Euler at the period T).
@@ -66,13 +66,20 @@ class LocationLoop {
     const Vec6 reach = p_.eps.cwiseQuotient(p_.alpha1);      // eps/alpha1
     const Vec6 sat_s = sat(s_);
     eta_dot_star_ = ref.eta_d_dot - rate.cwiseProduct(e_) - reach.cwiseProduct(sat_s);
-    const Mat6 Ji = Jinv(eta);
-    nu_d_ = Ji * eta_dot_star_;
+    // The sines and cosines of the attitude, once for J, J^-1 and d/dt J^-1; the block-
+    // diagonal products as 3x3 products (J^-1 = blockdiag(R^T, TzyxInv), J = blockdiag(R, T)).
+    const EulerTrig<Scalar> c = eulerTrig(eta);
+    const Matrix3<Scalar> R = Rzyx(c);
+    const Matrix3<Scalar> Ti = TzyxInv(c);
+    nu_d_.template head<3>() = R.transpose() * eta_dot_star_.template head<3>();
+    nu_d_.template tail<3>() = Ti * eta_dot_star_.template tail<3>();
 
     // Analytic nu_d_dot = (d/dt J^-1) eta_dot* + J^-1 eta_ddot*, along the measured motion.
-    Mat6 Jm;
-    attitude_ = J(eta, Jm, cos_theta_min_);
-    const Vec6 eta_dot = Jm * nu;
+    Matrix3<Scalar> T;
+    attitude_ = Tzyx(c, T, cos_theta_min_);
+    Vec6 eta_dot;
+    eta_dot.template head<3>() = R * nu.template head<3>();
+    eta_dot.template tail<3>() = T * nu.template tail<3>();
     const Vec6 e_dot = eta_dot - ref.eta_d_dot;
     const Vec6 s_dot = p_.alpha1.cwiseProduct(e_dot) + p_.alpha2.cwiseProduct(e_);
     Vec6 sat_dot;
@@ -82,7 +89,14 @@ class LocationLoop {
     }
     const Vec6 eta_ddot_star =
         ref.eta_d_ddot - rate.cwiseProduct(e_dot) - reach.cwiseProduct(sat_dot);
-    nu_d_dot_ = Ji * eta_ddot_star + JinvDot(eta, nu, eta_dot) * eta_dot_star_;
+    // Top block: R^T a - S(omega) R^T b = R^T a - omega x (R^T b), and R^T b is nu_d's top.
+    const Scalar p = nu(3), q = nu(4), r = nu(5);
+    const Scalar a = nu_d_(0), b = nu_d_(1), d = nu_d_(2);
+    Vector3<Scalar> w_cross_vd;  // omega x (R^T eta_dot*_1:3)
+    w_cross_vd << q * d - r * b, r * a - p * d, p * b - q * a;
+    nu_d_dot_.template head<3>() = R.transpose() * eta_ddot_star.template head<3>() - w_cross_vd;
+    nu_d_dot_.template tail<3>() = Ti * eta_ddot_star.template tail<3>() +
+                                   TzyxInvDot(c, eta_dot(3), eta_dot(4)) * eta_dot_star_.template tail<3>();
 
     h_next_ = h + T_ * p_.alpha2.cwiseProduct(e_);
     return nu_d_;
@@ -101,22 +115,23 @@ class LocationLoop {
   /// d/dt J(eta)^-1 along the motion: blockdiag(-S(omega) R^T, dTinv/dphi phi_dot +
   /// dTinv/dtheta theta_dot), omega = [p q r]^T, eta_dot = J(eta) nu.
   static Mat6 JinvDot(const Vec6& eta, const Vec6& nu, const Vec6& eta_dot) {
-    using std::cos;
-    using std::sin;
+    const EulerTrig<Scalar> c = eulerTrig(eta);
     Mat6 D = Mat6::Zero();
     const Vector3<Scalar> omega = nu.template tail<3>();
-    D.template topLeftCorner<3, 3>() =
-        -Smtrx(omega) * Rzyx(eta(3), eta(4), eta(5)).transpose();
-    const Scalar cphi = cos(eta(3)), sphi = sin(eta(3));
-    const Scalar cth = cos(eta(4)), sth = sin(eta(4));
-    const Scalar phi_dot = eta_dot(3), th_dot = eta_dot(4);
-    Matrix3<Scalar> dT;
-    // dTinv/dphi * phi_dot + dTinv/dtheta * theta_dot
-    dT << Scalar(0), Scalar(0), -cth * th_dot,                           //
-        Scalar(0), -sphi * phi_dot, cth * cphi * phi_dot - sth * sphi * th_dot,  //
-        Scalar(0), -cphi * phi_dot, -cth * sphi * phi_dot - sth * cphi * th_dot;
-    D.template bottomRightCorner<3, 3>() = dT;
+    D.template topLeftCorner<3, 3>() = -Smtrx(omega) * Rzyx(c).transpose();
+    D.template bottomRightCorner<3, 3>() = TzyxInvDot(c, eta_dot(3), eta_dot(4));
     return D;
+  }
+
+  /// d/dt TzyxInv = dTinv/dphi phi_dot + dTinv/dtheta theta_dot [rad/s], from the sines and
+  /// cosines of the attitude and the Euler-angle rates phi_dot, theta_dot [rad/s].
+  static Matrix3<Scalar> TzyxInvDot(const EulerTrig<Scalar>& c, Scalar phi_dot, Scalar th_dot) {
+    const Scalar cphi = c.cphi, sphi = c.sphi, cth = c.cth, sth = c.sth;
+    Matrix3<Scalar> dT;
+    dT << Scalar(0), Scalar(0), -cth * th_dot,                                     //
+        Scalar(0), -sphi * phi_dot, cth * cphi * phi_dot - sth * sphi * th_dot,    //
+        Scalar(0), -cphi * phi_dot, -cth * sphi * phi_dot - sth * cphi * th_dot;
+    return dT;
   }
 
   const Vec6& error() const { return e_; }                 ///< e = eta - eta_d [m, rad]

@@ -8,12 +8,13 @@
 
 #include "uuvtrack/core/types.hpp"
 #include "uuvtrack/dynamics/vehicle_params.hpp"
+#include "uuvtrack/kinematics/euler_zyx.hpp"
 
 namespace uuvtrack {
 
 /// Rigid body with added mass, quadratic + linear damping, restoring moments and the
-/// propeller reaction torque. Fixed size, no heap: M is built and Cholesky-factored once in
-/// the constructor. All members are const, so one Model can be shared by plant and
+/// propeller reaction torque. Fixed size, no heap: M is built and inverted once in the
+/// constructor (through its Cholesky factor; M is constant), so solveM() is one 6x6 product. All members are const, so one Model can be shared by plant and
 /// controller (or two Models built from different parameters for robustness studies).
 template <class Scalar_>
 class Model {
@@ -24,13 +25,17 @@ class Model {
   using Mat6 = Matrix6<Scalar>;
 
   /// The parameters are assumed valid (see validate(const VehicleParams&)).
-  explicit Model(const Params& params) : p_(params), M_(buildMassMatrix(params)), llt_(M_) {}
+  explicit Model(const Params& params)
+      : p_(params), M_(buildMassMatrix(params)), Minv_(invertMassMatrix(M_)) {}
 
   const Params& params() const { return p_; }
 
   /// Inertia matrix M incl. added mass, eq. (6): diag(m0, m0, m0, Ixx, Iyy, Izz) with
   /// M[u,q] = M[q,u] = m0 zG and M[v,p] = M[p,v] = -m0 zG (Fossen) or +m0 zG (printed).
   const Mat6& M() const { return M_; }
+
+  /// M^-1, formed once in the constructor from the Cholesky factor of M.
+  const Mat6& Minv() const { return Minv_; }
 
   /// Coriolis and centripetal vector C(nu) nu, eq. (6).
   Vec6 coriolis(const Vec6& nu) const {
@@ -56,6 +61,16 @@ class Model {
     return d;
   }
 
+  /// Restoring vector g(eta), eq. (6): neutrally buoyant, CB at the CO, CG at (0, 0, zG),
+  /// from the precomputed sines and cosines of the attitude (psi unused).
+  Vec6 restoring(const EulerTrig<Scalar>& c) const {
+    const Scalar wz = p_.zG * p_.m0 * p_.g;
+    Vec6 g = Vec6::Zero();
+    g(3) = wz * c.cth * c.sphi;
+    g(4) = wz * c.sth;
+    return g;
+  }
+
   /// Restoring vector g(eta), eq. (6): neutrally buoyant, CB at the CO, CG at (0, 0, zG).
   Vec6 restoring(const Vec6& eta) const {
     using std::cos;
@@ -70,6 +85,11 @@ class Model {
   /// b(eta, nu) = C(nu) nu + D(nu) nu + g(eta), eq. (5).
   Vec6 bias(const Vec6& eta, const Vec6& nu) const {
     return coriolis(nu) + damping(nu) + restoring(eta);
+  }
+
+  /// b(eta, nu) of eq. (5) with g(eta) from the precomputed sines and cosines of eta.
+  Vec6 bias(const EulerTrig<Scalar>& c, const Vec6& nu) const {
+    return coriolis(nu) + damping(nu) + restoring(c);
   }
 
   /// Generalised force A(tau) produced by the commanded thrust, incl. reaction torque.
@@ -104,12 +124,19 @@ class Model {
     return tau;
   }
 
-  /// M^-1 x with the factorisation computed in the constructor.
-  Vec6 solveM(const Vec6& x) const { return llt_.solve(x); }
+  /// M^-1 x: one 6x6 product with the inverse formed in the constructor.
+  Vec6 solveM(const Vec6& x) const { return Minv_ * x; }
 
   /// nu_dot = M^-1 (A(tau) + tau_d - C(nu) nu - D(nu) nu - g(eta)), eq. (5)-(6).
   Vec6 accelerations(const Vec6& eta, const Vec6& nu, const Vec6& tau, const Vec6& tau_d) const {
     return solveM(actuation(tau) + tau_d - bias(eta, nu));
+  }
+
+  /// accelerations() with g(eta) from the precomputed sines and cosines of eta (the caller
+  /// shares them with J(eta), e.g. a plant right-hand side).
+  Vec6 accelerations(const EulerTrig<Scalar>& c, const Vec6& nu, const Vec6& tau,
+                     const Vec6& tau_d) const {
+    return solveM(actuation(tau) + tau_d - bias(c, nu));
   }
 
  private:
@@ -123,9 +150,16 @@ class Model {
     return M;
   }
 
+  /// M^-1 by Cholesky (M is symmetric positive definite for valid parameters), symmetrised
+  /// (the solve leaves the two triangles different in the last bits).
+  static Mat6 invertMassMatrix(const Mat6& M) {
+    const Mat6 X = Eigen::LLT<Mat6>(M).solve(Mat6::Identity());
+    return Scalar(0.5) * (X + X.transpose());
+  }
+
   Params p_;
   Mat6 M_;
-  Eigen::LLT<Mat6> llt_;
+  Mat6 Minv_;
 };
 
 }  // namespace uuvtrack
