@@ -38,9 +38,9 @@ sim::SolverOptions tightOptions(const sim::Scenario& sc) {
 struct Reference12 {
   std::vector<Vector6<double>> tau;
   sim::Vec12 final_state;
-  int rk4_substeps = 0;        ///< smallest RK4 steps per period within kAccuracy
-  double rk4_error = 0;        ///< its final-state error
-  double cvode_error = 0;      ///< CVODE at the scenario's tolerances, same replay
+  int rk4_substeps = 0;                       ///< smallest RK4 steps per period within kAccuracy
+  double rk4_error = 0;                       ///< its final-state error
+  double cvode_error = 0;                     ///< CVODE at the scenario's tolerances, same replay
   std::vector<std::pair<int, double>> sweep;  ///< (substeps, error) tried
 };
 
@@ -123,7 +123,8 @@ const Reference12& reference(const std::string& name) {
     }
     r.rk4_substeps = hi;
   }
-  std::fprintf(stderr, "# %s: CVODE (rtol %g, atol %g) replay error %.3g; RK4 sweep (steps/period: error):",
+  std::fprintf(stderr,
+               "# %s: CVODE (rtol %g, atol %g) replay error %.3g; RK4 sweep (steps/period: error):",
                name.c_str(), sc.solver.rtol, sc.solver.atol, r.cvode_error);
   for (const auto& [n, e] : r.sweep) std::fprintf(stderr, " %d: %.3g", n, e);
   std::fprintf(stderr, "\n");
@@ -202,8 +203,8 @@ void BM_ClosedLoopRk4(benchmark::State& state, const char* name, ControllerKind 
   const AllocationProbe probe;
   for (auto _ : state) {
     stats = Rk4Stats{};
-    const sim::Vec12 x = closedLoop(
-        sc, kind, [&](double t0, double t1, const Vector6<double>& tau, sim::Vec12& xs) {
+    const sim::Vec12 x =
+        closedLoop(sc, kind, [&](double t0, double t1, const Vector6<double>& tau, sim::Vec12& xs) {
           rk4Advance(rhs, t0, t1, ref.rk4_substeps, tau, xs, stats);
         });
     benchmark::DoNotOptimize(x.data());
@@ -228,8 +229,8 @@ void BM_ClosedLoopRk4Shared(benchmark::State& state, const char* name, Controlle
   const AllocationProbe probe;
   for (auto _ : state) {
     rhs_evals = 0;
-    const sim::Vec12 x = closedLoop(
-        sc, kind, [&](double t0, double, const Vector6<double>& tau, sim::Vec12& xs) {
+    const sim::Vec12 x =
+        closedLoop(sc, kind, [&](double t0, double, const Vector6<double>& tau, sim::Vec12& xs) {
           rk4AdvanceShared(f, t0, n, h, tau.cwiseMax(-tmax).cwiseMin(tmax), xs, rhs_evals);
         });
     benchmark::DoNotOptimize(x.data());
@@ -306,19 +307,19 @@ void BM_BatchRk4(benchmark::State& state) {
   const sim::CvodePlant rhs(sc.plant, sc.disturbance, sc.solver, sc.cos_theta_min);
   for (auto _ : state) {
     Rk4Stats stats;
-    const sim::Vec12 x = closedLoop(
-        sc, ControllerKind::kEdlismc,
-        [&](double t0, double t1, const Vector6<double>& tau, sim::Vec12& xs) {
-          rk4Advance(rhs, t0, t1, std::max(n, 1), tau, xs, stats);
-        });
+    const sim::Vec12 x =
+        closedLoop(sc, ControllerKind::kEdlismc,
+                   [&](double t0, double t1, const Vector6<double>& tau, sim::Vec12& xs) {
+                     rk4Advance(rhs, t0, t1, std::max(n, 1), tau, xs, stats);
+                   });
     benchmark::DoNotOptimize(x.data());
   }
   state.SetItemsProcessed(state.iterations());
 }
 
-#define UUVTRACK_SCENARIO_BENCH(scen, kind, tag)                                   \
-  BENCHMARK_CAPTURE(BM_Scenario, scen##_##tag, #scen, ControllerKind::kind)->Unit( \
-      benchmark::kMillisecond)
+#define UUVTRACK_SCENARIO_BENCH(scen, kind, tag)                            \
+  BENCHMARK_CAPTURE(BM_Scenario, scen##_##tag, #scen, ControllerKind::kind) \
+      ->Unit(benchmark::kMillisecond)
 UUVTRACK_SCENARIO_BENCH(scenario1, kEdlismc, edlismc);
 UUVTRACK_SCENARIO_BENCH(scenario1, kDlismc, dlismc);
 UUVTRACK_SCENARIO_BENCH(scenario1, kPid, pid);
@@ -333,9 +334,9 @@ BENCHMARK_CAPTURE(BM_ReplayRk4, scenario1, "scenario1")->Unit(benchmark::kMillis
 BENCHMARK_CAPTURE(BM_ReplayCvode, scenario2, "scenario2")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ReplayRk4, scenario2, "scenario2")->Unit(benchmark::kMillisecond);
 
-#define UUVTRACK_RK4_BENCH(scen, kind, tag)                                             \
-  BENCHMARK_CAPTURE(BM_ClosedLoopRk4, scen##_##tag, #scen, ControllerKind::kind)->Unit( \
-      benchmark::kMillisecond)
+#define UUVTRACK_RK4_BENCH(scen, kind, tag)                                      \
+  BENCHMARK_CAPTURE(BM_ClosedLoopRk4, scen##_##tag, #scen, ControllerKind::kind) \
+      ->Unit(benchmark::kMillisecond)
 UUVTRACK_RK4_BENCH(scenario1, kEdlismc, edlismc);
 UUVTRACK_RK4_BENCH(scenario1, kDlismc, dlismc);
 UUVTRACK_RK4_BENCH(scenario1, kPid, pid);
@@ -345,25 +346,30 @@ UUVTRACK_RK4_BENCH(scenario2, kDlismc, dlismc);
 UUVTRACK_RK4_BENCH(scenario2, kPid, pid);
 UUVTRACK_RK4_BENCH(scenario2, kDlpid, dlpid);
 
-#define UUVTRACK_RK4S_BENCH(scen, kind, tag)                                                  \
-  BENCHMARK_CAPTURE(BM_ClosedLoopRk4Shared, scen##_##tag, #scen, ControllerKind::kind)->Unit( \
-      benchmark::kMillisecond)
+#define UUVTRACK_RK4S_BENCH(scen, kind, tag)                                           \
+  BENCHMARK_CAPTURE(BM_ClosedLoopRk4Shared, scen##_##tag, #scen, ControllerKind::kind) \
+      ->Unit(benchmark::kMillisecond)
 UUVTRACK_RK4S_BENCH(scenario1, kEdlismc, edlismc);
 UUVTRACK_RK4S_BENCH(scenario1, kDlismc, dlismc);
 UUVTRACK_RK4S_BENCH(scenario2, kEdlismc, edlismc);
 UUVTRACK_RK4S_BENCH(scenario2, kDlismc, dlismc);
 
-BENCHMARK_CAPTURE(BM_ReplayCvodeOptions, scenario1_adams_1e-6, "scenario1", sim::SolverMethod::kAdams, 1e-6, 1e-7)
+BENCHMARK_CAPTURE(BM_ReplayCvodeOptions, scenario1_adams_1e - 6, "scenario1",
+                  sim::SolverMethod::kAdams, 1e-6, 1e-7)
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_ReplayCvodeOptions, scenario1_adams_1e-7, "scenario1", sim::SolverMethod::kAdams, 1e-7, 1e-8)
+BENCHMARK_CAPTURE(BM_ReplayCvodeOptions, scenario1_adams_1e - 7, "scenario1",
+                  sim::SolverMethod::kAdams, 1e-7, 1e-8)
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_ReplayCvodeOptions, scenario1_bdf_1e-8, "scenario1", sim::SolverMethod::kBdf, 1e-8, 1e-9)
+BENCHMARK_CAPTURE(BM_ReplayCvodeOptions, scenario1_bdf_1e - 8, "scenario1", sim::SolverMethod::kBdf,
+                  1e-8, 1e-9)
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_ReplayCvodeOptions, scenario1_bdf_1e-6, "scenario1", sim::SolverMethod::kBdf, 1e-6, 1e-7)
+BENCHMARK_CAPTURE(BM_ReplayCvodeOptions, scenario1_bdf_1e - 6, "scenario1", sim::SolverMethod::kBdf,
+                  1e-6, 1e-7)
     ->Unit(benchmark::kMillisecond);
 
 // (skip re-init when unchanged, reuse the first step, max order; 0 = CVODE's 12)
-BENCHMARK_CAPTURE(BM_ReplayCvodeRestart, scenario1_reinit_every_sample, "scenario1", false, false, 0)
+BENCHMARK_CAPTURE(BM_ReplayCvodeRestart, scenario1_reinit_every_sample, "scenario1", false, false,
+                  0)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ReplayCvodeRestart, scenario1_skip_unchanged, "scenario1", true, false, 0)
     ->Unit(benchmark::kMillisecond);

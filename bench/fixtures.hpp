@@ -32,8 +32,7 @@ inline const sim::Scenario& scenario(const std::string& name) {
   static std::map<std::string, sim::Scenario> cache;
   auto it = cache.find(name);
   if (it == cache.end())
-    it = cache.emplace(name, sim::loadScenario(scenarioDir() + "/" + name + ".yaml"))
-             .first;
+    it = cache.emplace(name, sim::loadScenario(scenarioDir() + "/" + name + ".yaml")).first;
   return it->second;
 }
 
@@ -74,11 +73,21 @@ const std::vector<ControlInput<Scalar>>& recordedInputs(const std::string& scena
 template <class S>
 VehicleParams<S> castParams(const VehicleParams<double>& d) {
   VehicleParams<S> p;
-  p.m0 = S(d.m0); p.zG = S(d.zG); p.g = S(d.g);
-  p.Ixx = S(d.Ixx); p.Iyy = S(d.Iyy); p.Izz = S(d.Izz);
-  p.Ip = S(d.Ip); p.Iq = S(d.Iq); p.Ir = S(d.Ir);
-  p.KQ = S(d.KQ); p.KT = S(d.KT);
-  p.dt1 = S(d.dt1); p.dt2 = S(d.dt2); p.d1 = S(d.d1); p.d2 = S(d.d2);
+  p.m0 = S(d.m0);
+  p.zG = S(d.zG);
+  p.g = S(d.g);
+  p.Ixx = S(d.Ixx);
+  p.Iyy = S(d.Iyy);
+  p.Izz = S(d.Izz);
+  p.Ip = S(d.Ip);
+  p.Iq = S(d.Iq);
+  p.Ir = S(d.Ir);
+  p.KQ = S(d.KQ);
+  p.KT = S(d.KT);
+  p.dt1 = S(d.dt1);
+  p.dt2 = S(d.dt2);
+  p.d1 = S(d.d1);
+  p.d2 = S(d.d2);
   p.tau_max = S(d.tau_max);
   p.coriolis_factor = S(d.coriolis_factor);
   p.reaction_torque = d.reaction_torque;
@@ -89,7 +98,9 @@ VehicleParams<S> castParams(const VehicleParams<double>& d) {
 template <class S>
 IsmcLoopParams<S> castParams(const IsmcLoopParams<double>& d) {
   IsmcLoopParams<S> p;
-  p.alpha1 = d.alpha1.cast<S>(); p.alpha2 = d.alpha2.cast<S>(); p.eps = d.eps.cast<S>();
+  p.alpha1 = d.alpha1.cast<S>();
+  p.alpha2 = d.alpha2.cast<S>();
+  p.eps = d.eps.cast<S>();
   return p;
 }
 
@@ -111,7 +122,9 @@ ControllerParams<S> castParams(const ControllerParams<double>& d) {
   p.trigger.sigma = d.trigger.sigma.cast<S>();
   p.trigger.xi = d.trigger.xi.cast<S>();
   p.trigger.min_interval = S(d.trigger.min_interval);
-  p.pid.kp = d.pid.kp.cast<S>(); p.pid.ki = d.pid.ki.cast<S>(); p.pid.kd = d.pid.kd.cast<S>();
+  p.pid.kp = d.pid.kp.cast<S>();
+  p.pid.ki = d.pid.ki.cast<S>();
+  p.pid.kd = d.pid.kd.cast<S>();
   p.dlpid.kp_location = d.dlpid.kp_location.cast<S>();
   p.dlpid.ki_location = d.dlpid.ki_location.cast<S>();
   p.dlpid.kp_speed = d.dlpid.kp_speed.cast<S>();
@@ -127,7 +140,8 @@ class AllocationProbe {
   void report(benchmark::State& state, const char* name = "allocs_per_iter") const {
     const double n = static_cast<double>(allocationCount() - start_);
     const double iters = static_cast<double>(state.iterations());
-    state.counters[name] = benchmark::Counter(iters > 0 ? n / iters : 0.0, benchmark::Counter::kAvgThreads);
+    state.counters[name] =
+        benchmark::Counter(iters > 0 ? n / iters : 0.0, benchmark::Counter::kAvgThreads);
   }
 
  private:

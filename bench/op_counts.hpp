@@ -21,19 +21,20 @@ struct OpCount {
 //   Jinv 22, etaDot 55, JinvDot 78, Model::restoring 5 flop and no trig; the angle forms
 //   add the 6 trig of eulerTrig (Tzyx, TzyxInv, restoring: 4, 4, 3). poseError 18/0;
 //   6x6 mat-vec 66; 3x3 mat-vec 15; Model::bias 81/3; solveM = M^-1 x, one 6x6 mat-vec 66.
-inline constexpr OpCount kLocationLoop{292, 6};         // compute + commit
-inline constexpr OpCount kSpeedLoop{252, 3};            // compute + commit
-inline constexpr OpCount kGate{48, 0};                  // update, 6 channels
+inline constexpr OpCount kLocationLoop{292, 6};  // compute + commit
+inline constexpr OpCount kSpeedLoop{252, 3};     // compute + commit
+inline constexpr OpCount kGate{48, 0};           // update, 6 channels
 inline constexpr OpCount kModelAccelerations{162, 3};
-inline constexpr OpCount kPlantRhs{235, 12};            // CvodePlant::evalRhs
-inline constexpr OpCount kPlantRhsSharedTrig{235, 6};   // + 12 trig per control period
+inline constexpr OpCount kPlantRhs{235, 12};           // CvodePlant::evalRhs
+inline constexpr OpCount kPlantRhsSharedTrig{235, 6};  // + 12 trig per control period
 
 inline OpCount controllerOps(ControllerKind kind) {
   switch (kind) {
     case ControllerKind::kEdlismc:
     case ControllerKind::kDlismc:
       // + cos(theta) of the gimbal-lock check in Controller::update
-      return {kLocationLoop.flop + kSpeedLoop.flop + kGate.flop, kLocationLoop.trig + kSpeedLoop.trig + 1};
+      return {kLocationLoop.flop + kSpeedLoop.flop + kGate.flop,
+              kLocationLoop.trig + kSpeedLoop.trig + 1};
     case ControllerKind::kPid:
       return {311 + kGate.flop, 12 + 1};  // J and Jinv: eulerTrig each
     case ControllerKind::kDlpid:

@@ -22,9 +22,7 @@ class SharedTrigRhs {
  public:
   /// substeps: fixed RK4 steps per control period T (stage offsets j h/2, j = 0..2n).
   SharedTrigRhs(const sim::Scenario& sc, int substeps)
-      : model_(sc.plant),
-        dist_(sc.disturbance),
-        cos_theta_min_(sc.cos_theta_min) {
+      : model_(sc.plant), dist_(sc.disturbance), cos_theta_min_(sc.cos_theta_min) {
     const double half = 0.5 * sc.control_period / substeps;
     for (int j = 0; j <= 2 * substeps; ++j) {
       Vector6<double> c, s;

@@ -185,7 +185,8 @@ void CvodePlant::addStats() {
     now.nonlinear_conv_fails = since_init_.nonlinear_conv_fails;
   }
   if (options_.method == SolverMethod::kBdf) {
-    if (CVodeGetNumJacEvals(mem, &now.jac_evals) != CVLS_SUCCESS) now.jac_evals = since_init_.jac_evals;
+    if (CVodeGetNumJacEvals(mem, &now.jac_evals) != CVLS_SUCCESS)
+      now.jac_evals = since_init_.jac_evals;
     if (CVodeGetNumLinRhsEvals(mem, &now.rhs_evals_jac) != CVLS_SUCCESS)
       now.rhs_evals_jac = since_init_.rhs_evals_jac;
   }
@@ -244,13 +245,15 @@ AdvanceResult CvodePlant::advance(double t0, double t1, const Vector6<double>& t
   addStats();
   if (!resume && restart_.reuse_init_step && flag >= 0) {
     sunrealtype h0 = 0;
-    if (CVodeGetActualInitStep(mem, &h0) == CV_SUCCESS && std::isfinite(h0) && h0 > 0) init_step_ = h0;
+    if (CVodeGetActualInitStep(mem, &h0) == CV_SUCCESS && std::isfinite(h0) && h0 > 0)
+      init_step_ = h0;
   }
 
   if (flag < 0) {
     std::string what = "CVode failed";
     if (gimbal_lock_)
-      what = "attitude reached the gimbal-lock guard |cos(theta)| < " + std::to_string(cos_theta_min_);
+      what =
+          "attitude reached the gimbal-lock guard |cos(theta)| < " + std::to_string(cos_theta_min_);
     else if (non_finite_)
       what = "non-finite state";
     sunrealtype tcur = t0;
@@ -260,7 +263,8 @@ AdvanceResult CvodePlant::advance(double t0, double t1, const Vector6<double>& t
     return fail(flag, what);
   }
   if (std::abs(tret - t1) > 1e-12 * std::max(1.0, std::abs(t1)))
-    return fail(flag, "CVode returned at t = " + std::to_string(tret) + " instead of the stop time");
+    return fail(flag,
+                "CVode returned at t = " + std::to_string(tret) + " instead of the stop time");
   x = Eigen::Map<const Vec12>(N_VGetArrayPointer(y));
   if (!x.allFinite()) {
     res.ok = false;

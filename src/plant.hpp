@@ -101,12 +101,12 @@ class CvodePlant {
   bool gimbal_lock_ = false;  // set by the RHS
   bool non_finite_ = false;   // set by the RHS
   SolverStats stats_;
-  SolverStats since_init_;      // CVODE's counters at the previous advance(), since the re-init
+  SolverStats since_init_;  // CVODE's counters at the previous advance(), since the re-init
   RestartOptions restart_;
-  bool can_continue_ = false;   // the previous advance() succeeded: CVODE holds its end state
-  double t_end_ = 0;            // where it ended
-  Vec12 x_end_ = Vec12::Zero(); // the state it returned
-  double init_step_ = 0;        // CVODE's first step after the previous re-init (0: none yet)
+  bool can_continue_ = false;    // the previous advance() succeeded: CVODE holds its end state
+  double t_end_ = 0;             // where it ended
+  Vec12 x_end_ = Vec12::Zero();  // the state it returned
+  double init_step_ = 0;         // CVODE's first step after the previous re-init (0: none yet)
   long reinits_ = 0;
   long continuations_ = 0;
   std::string last_error_;

@@ -29,8 +29,8 @@ inline V6<S> paperDisturbance(S t, S scale) {
 }
 
 template <class S>
-inline void derivative(const uuvtrack::Model<S>& model, const PlantState<S>& x,
-                       const V6<S>& tau, const V6<S>& tau_d, PlantState<S>& dx) {
+inline void derivative(const uuvtrack::Model<S>& model, const PlantState<S>& x, const V6<S>& tau,
+                       const V6<S>& tau_d, PlantState<S>& dx) {
   uuvtrack::etaDot(x.eta, x.nu, dx.eta);
   dx.nu = model.accelerations(x.eta, x.nu, tau, tau_d);
 }
@@ -77,18 +77,18 @@ inline uuvtrack::Reference<S> slowTrajectory(S t) {
 }
 
 struct RunResult {
-  double max_pos_err_late = 0;   // max |e_xyz| (norm) over the last `late` seconds [m]
-  double max_ang_err_late = 0;   // max |e_angle| (inf-norm) over the last `late` seconds [rad]
-  double max_abs_tau = 0;        // [N, N m]
+  double max_pos_err_late = 0;  // max |e_xyz| (norm) over the last `late` seconds [m]
+  double max_ang_err_late = 0;  // max |e_angle| (inf-norm) over the last `late` seconds [rad]
+  double max_abs_tau = 0;       // [N, N m]
   bool finite = true;
   unsigned rejected = 0;
 };
 
 /// Runs `controller` on the plant for `duration` s with the reference `ref(t)`.
 template <class S, class RefFn>
-inline RunResult runClosedLoop(uuvtrack::Controller<S>& controller,
-                               const uuvtrack::Model<S>& plant, PlantState<S> x, RefFn ref,
-                               S duration, S late, S disturbance_scale) {
+inline RunResult runClosedLoop(uuvtrack::Controller<S>& controller, const uuvtrack::Model<S>& plant,
+                               PlantState<S> x, RefFn ref, S duration, S late,
+                               S disturbance_scale) {
   RunResult res;
   const S T = controller.params().period;
   const int steps = static_cast<int>(std::lround(static_cast<double>(duration / T)));
@@ -103,14 +103,14 @@ inline RunResult runClosedLoop(uuvtrack::Controller<S>& controller,
     if (t >= duration - late) {
       res.max_pos_err_late =
           std::fmax(res.max_pos_err_late, static_cast<double>(e.template head<3>().norm()));
-      res.max_ang_err_late = std::fmax(
-          res.max_ang_err_late,
-          static_cast<double>(e.template tail<3>().template lpNorm<Eigen::Infinity>()));
+      res.max_ang_err_late =
+          std::fmax(res.max_ang_err_late,
+                    static_cast<double>(e.template tail<3>().template lpNorm<Eigen::Infinity>()));
     }
     if (k == steps) break;
     const V6<S> tau = controller.update(t, x.eta, x.nu, r);
-    res.max_abs_tau = std::fmax(res.max_abs_tau,
-                                static_cast<double>(tau.template lpNorm<Eigen::Infinity>()));
+    res.max_abs_tau =
+        std::fmax(res.max_abs_tau, static_cast<double>(tau.template lpNorm<Eigen::Infinity>()));
     integrate(plant, x, t, T, tau, disturbance_scale);
   }
   res.rejected = controller.status().rejected_samples;

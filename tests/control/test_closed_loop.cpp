@@ -66,9 +66,11 @@ void checkRun(ControllerKind kind, bool trajectory, const Bounds& b) {
   x.eta = v6<S>(1.0, -1.0, 0.5, 0.1, 0.05, 0.2);  // 1.5 m and 0.2 rad off
   RunResult r;
   if (trajectory)
-    r = runClosedLoop(c, plant, x, [](S t) { return slowTrajectory(t); }, S(100), S(20), S(0.5));
+    r = runClosedLoop(
+        c, plant, x, [](S t) { return slowTrajectory(t); }, S(100), S(20), S(0.5));
   else
-    r = runClosedLoop(c, plant, x, [](S) { return Reference<S>(); }, S(60), S(20), S(0.5));
+    r = runClosedLoop(
+        c, plant, x, [](S) { return Reference<S>(); }, S(60), S(20), S(0.5));
   if (std::getenv("UUVTRACK_PRINT") != nullptr)
     std::printf("%s %s %s: pos %.5f m ang %.5f rad max|tau| %.1f\n", controllerKindName(kind),
                 trajectory ? "trajectory" : "setpoint",
@@ -108,8 +110,8 @@ TEMPLATE_TEST_CASE("closed loop: DLPID converges", "[control]", float, double) {
   checkRun<TestType>(ControllerKind::kDlpid, true, {0.03, 0.005});
 }
 
-TEMPLATE_TEST_CASE("closed loop: EDLISMC transmits less than DLISMC", "[control][trigger]",
-                   float, double) {
+TEMPLATE_TEST_CASE("closed loop: EDLISMC transmits less than DLISMC", "[control][trigger]", float,
+                   double) {
   using S = TestType;
   unsigned counts[2] = {0, 0};
   const ControllerKind kinds[2] = {ControllerKind::kEdlismc, ControllerKind::kDlismc};
@@ -118,15 +120,16 @@ TEMPLATE_TEST_CASE("closed loop: EDLISMC transmits less than DLISMC", "[control]
     const Model<S> plant(c.params().model);
     PlantState<S> x;
     x.eta = v6<S>(1.0, -1.0, 0.5, 0.1, 0.05, 0.2);
-    runClosedLoop(c, plant, x, [](S t) { return slowTrajectory(t); }, S(100), S(20), S(0.5));
+    runClosedLoop(
+        c, plant, x, [](S t) { return slowTrajectory(t); }, S(100), S(20), S(0.5));
     for (int j = 0; j < 6; ++j) counts[i] += c.triggerStatus().count[static_cast<std::size_t>(j)];
   }
   CHECK(counts[1] == 6000u);  // 1000 samples x 6 channels
   CHECK(counts[0] < counts[1] / 2u);
 }
 
-TEMPLATE_TEST_CASE("the default parameters validate and converge (every kind)", "[control]",
-                   float, double) {
+TEMPLATE_TEST_CASE("the default parameters validate and converge (every kind)", "[control]", float,
+                   double) {
   using S = TestType;
   for (int k = 0; k < 4; ++k) {
     const ControllerParams<S> p = defaultControllerParams<S>(static_cast<ControllerKind>(k));
@@ -135,8 +138,8 @@ TEMPLATE_TEST_CASE("the default parameters validate and converge (every kind)", 
     const Model<S> plant(p.model);
     PlantState<S> x;
     x.eta = v6<S>(1.0, -1.0, 0.5, 0.1, 0.05, 0.2);
-    const RunResult r =
-        runClosedLoop(c, plant, x, [](S t) { return slowTrajectory(t); }, S(100), S(20), S(1));
+    const RunResult r = runClosedLoop(
+        c, plant, x, [](S t) { return slowTrajectory(t); }, S(100), S(20), S(1));
     INFO(controllerKindName(p.kind));
     CHECK(r.finite);
     CHECK(r.max_pos_err_late < 0.05);

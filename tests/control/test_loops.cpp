@@ -33,11 +33,10 @@ Reference<S> scenario1(S t) {
   const S pi = S(3.14159265358979323846);
   const S w = S(0.025) * pi;
   Reference<S> r;
-  r.eta_d << S(10) * sin(w * t), S(10) * cos(w * t), S(1) + S(0.25) * t, S(0),
-      std::atan(S(1) / pi), w * t;
+  r.eta_d << S(10) * sin(w * t), S(10) * cos(w * t), S(1) + S(0.25) * t, S(0), std::atan(S(1) / pi),
+      w * t;
   r.eta_d_dot << S(10) * w * cos(w * t), -S(10) * w * sin(w * t), S(0.25), S(0), S(0), w;
-  r.eta_d_ddot << -S(10) * w * w * sin(w * t), -S(10) * w * w * cos(w * t), S(0), S(0), S(0),
-      S(0);
+  r.eta_d_ddot << -S(10) * w * w * sin(w * t), -S(10) * w * w * cos(w * t), S(0), S(0), S(0), S(0);
   return r;
 }
 
@@ -64,8 +63,7 @@ TEMPLATE_TEST_CASE("vector sat() is eq. (16) per channel", "[control]", float, d
   CHECK(out == v6<S>(-1, -1, -0.25, 0, 0.999, 1));
 }
 
-TEMPLATE_TEST_CASE("both surfaces start at zero: h(0) = -alpha1 e(0)", "[control]", float,
-                   double) {
+TEMPLATE_TEST_CASE("both surfaces start at zero: h(0) = -alpha1 e(0)", "[control]", float, double) {
   using S = TestType;
   const ControllerParams<S> p = testParams<S>(ControllerKind::kDlismc);
   DualLoopIsmc<S> c(p);
@@ -77,8 +75,8 @@ TEMPLATE_TEST_CASE("both surfaces start at zero: h(0) = -alpha1 e(0)", "[control
   CHECK(c.speed().surface().cwiseAbs().maxCoeff() == S(0));
   // h_0 = -alpha1 e_0 exactly, then h_1 = h_0 + T alpha2 e_0.
   const Vector6<S> e0 = poseError(eta, ref.eta_d);
-  const Vector6<S> h1 = -p.ismc.location.alpha1.cwiseProduct(e0) +
-                        p.period * p.ismc.location.alpha2.cwiseProduct(e0);
+  const Vector6<S> h1 =
+      -p.ismc.location.alpha1.cwiseProduct(e0) + p.period * p.ismc.location.alpha2.cwiseProduct(e0);
   CHECK((c.location().integral() - h1).cwiseAbs().maxCoeff() <= tol<S>(1e-4, 1e-12));
   // After reset() the next sample is a first sample again.
   c.reset();
@@ -115,8 +113,8 @@ TEMPLATE_TEST_CASE("location loop with an ideal inner loop drives e to zero thro
   CHECK(max_late <= tol<S>(2e-3, 1e-4));
 }
 
-TEMPLATE_TEST_CASE("speed loop on the nominal model gives back nu_dot* exactly", "[control]",
-                   float, double) {
+TEMPLATE_TEST_CASE("speed loop on the nominal model gives back nu_dot* exactly", "[control]", float,
+                   double) {
   using S = TestType;
   ControllerParams<S> p = testParams<S>(ControllerKind::kDlismc);
   p.ismc.compensate_reaction_torque = true;
@@ -147,8 +145,7 @@ TEMPLATE_TEST_CASE("speed loop on the nominal model gives back nu_dot* exactly",
   CHECK(std::abs(acc(3) - raw.nuDotStar()(3)) > S(1));
 }
 
-TEMPLATE_TEST_CASE("speed loop clips at tau_max and flags saturation", "[control]", float,
-                   double) {
+TEMPLATE_TEST_CASE("speed loop clips at tau_max and flags saturation", "[control]", float, double) {
   using S = TestType;
   ControllerParams<S> p = testParams<S>(ControllerKind::kDlismc);
   SpeedLoop<S> loop(p.ismc, p.model, p.tau_max, p.period);
@@ -240,8 +237,8 @@ std::pair<double, int> lyapunovRun(S period, int first, int n, int samples) {
 }
 }  // namespace
 
-TEMPLATE_TEST_CASE("speed loop: V = 1/2 sum S^2 decreases outside the boundary layer",
-                   "[control]", float, double) {
+TEMPLATE_TEST_CASE("speed loop: V = 1/2 sum S^2 decreases outside the boundary layer", "[control]",
+                   float, double) {
   using S = TestType;
   // (a) All six channels, sampled at T = 2 ms (faster than the rotational time constant
   // Ixx/d2 = 20 ms): the sampled law behaves as the continuous one, V_dot = -sum eps |S|.

@@ -8,8 +8,8 @@
 namespace {
 std::atomic<long> g_eigen_assert_failures{0};
 }
-#define eigen_assert(x)                        \
-  do {                                         \
+#define eigen_assert(x)                                   \
+  do {                                                    \
     if (!static_cast<bool>(x)) ++g_eigen_assert_failures; \
   } while (false)
 #define EIGEN_RUNTIME_NO_MALLOC
@@ -40,6 +40,18 @@ void operator delete(void* p) noexcept { std::free(p); }
 void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+// The nothrow forms too: the library's operator new(size_t, nothrow_t) would allocate with
+// its own allocator and the replaced delete above would free() it (a mismatch under ASan).
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
+  ++g_allocations;
+  return std::malloc(n == 0 ? 1 : n);
+}
+void* operator new[](std::size_t n, const std::nothrow_t&) noexcept {
+  ++g_allocations;
+  return std::malloc(n == 0 ? 1 : n);
+}
+void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
 
 using namespace uuvtrack;
 
@@ -48,8 +60,8 @@ TEMPLATE_TEST_CASE("no heap allocation in any update()", "[control][trigger]", f
   for (int kind = 0; kind < 4; ++kind) {
     ControllerParams<S> p = defaultControllerParams<S>(static_cast<ControllerKind>(kind));
     p.ismc.anti_windup = AntiWindup::kConditional;  // every branch
-    p.ismc.nu_d_dot = (kind % 2 == 0) ? NuDotDesiredSource::kAnalytic
-                                      : NuDotDesiredSource::kBackwardDifference;
+    p.ismc.nu_d_dot =
+        (kind % 2 == 0) ? NuDotDesiredSource::kAnalytic : NuDotDesiredSource::kBackwardDifference;
     Controller<S> c(p);
     DualLoopIsmc<S> ismc(p);
     Pid<S> pid(p);

@@ -21,8 +21,10 @@ Vector6<S> v6(double a, double b, double c, double d, double e, double f) {
 template <class S>
 void sample(int k, Vector6<S>& eta, Vector6<S>& nu, Reference<S>& ref) {
   const S s = S(k);
-  eta = v6<S>(1.0, -0.5, 0.3, 0.05, -0.02, 0.1) + s * v6<S>(0.02, 0.01, -0.01, 0.003, 0.002, -0.004);
-  nu = v6<S>(0.2, -0.1, 0.05, 0.01, 0.02, -0.01) + s * v6<S>(0.01, 0.005, 0.0, -0.002, 0.001, 0.003);
+  eta =
+      v6<S>(1.0, -0.5, 0.3, 0.05, -0.02, 0.1) + s * v6<S>(0.02, 0.01, -0.01, 0.003, 0.002, -0.004);
+  nu =
+      v6<S>(0.2, -0.1, 0.05, 0.01, 0.02, -0.01) + s * v6<S>(0.01, 0.005, 0.0, -0.002, 0.001, 0.003);
   ref = Reference<S>();
   ref.eta_d_dot = v6<S>(0.1, 0.0, 0.05, 0.0, 0.0, 0.02);
   ref.eta_d = s * S(0.1) * ref.eta_d_dot;
@@ -37,8 +39,8 @@ ControllerParams<S> robustnessParams(ControllerKind kind) {
 
 }  // namespace
 
-TEMPLATE_TEST_CASE("NaN / inf inputs: output held, reported, integrators untouched",
-                   "[control]", float, double) {
+TEMPLATE_TEST_CASE("NaN / inf inputs: output held, reported, integrators untouched", "[control]",
+                   float, double) {
   using S = TestType;
   const S nan = std::numeric_limits<S>::quiet_NaN();
   const S inf = std::numeric_limits<S>::infinity();
@@ -100,15 +102,14 @@ TEMPLATE_TEST_CASE("a rejected first sample outputs zeros", "[control]", float, 
   CHECK(c.status().tau_sent(0) < S(0));  // pushes back towards x = 0
 }
 
-TEMPLATE_TEST_CASE("status: gimbal-lock flag and saturation flags", "[control]", float,
-                   double) {
+TEMPLATE_TEST_CASE("status: gimbal-lock flag and saturation flags", "[control]", float, double) {
   using S = TestType;
   ControllerParams<S> p = defaultControllerParams<S>(ControllerKind::kPid);
   p.cos_theta_min = S(0.1);
   Controller<S> c(p);
   Vector6<S> eta = Vector6<S>::Zero();
-  eta(0) = S(5);     // 5 m off in x: 7500 N from Kp, clipped
-  eta(4) = S(1.5);   // cos 1.5 = 0.07 < 0.1
+  eta(0) = S(5);    // 5 m off in x: 7500 N from Kp, clipped
+  eta(4) = S(1.5);  // cos 1.5 = 0.07 < 0.1
   c.update(S(0), eta, Vector6<S>::Zero(), Reference<S>());
   CHECK(c.status().attitude == AttitudeStatus::kNearGimbalLock);
   CHECK(c.status().saturated[0]);
@@ -123,9 +124,8 @@ namespace {
 template <class S>
 void expectFailure(const ControllerParams<S>& p, const char* field, int index) {
   const ValidationResult r = validate(p);
-  INFO("expected field " << field << "[" << index << "], got "
-                         << (r.field ? r.field : "(null)") << "[" << r.index << "] "
-                         << (r.message ? r.message : ""));
+  INFO("expected field " << field << "[" << index << "], got " << (r.field ? r.field : "(null)")
+                         << "[" << r.index << "] " << (r.message ? r.message : ""));
   CHECK_FALSE(r.ok);
   REQUIRE(r.field != nullptr);
   CHECK(std::strcmp(r.field, field) == 0);
@@ -255,6 +255,7 @@ TEST_CASE("table2ControllerParams(): Table 2 as printed, eps from eq. (50)", "[c
   // Pitch: 2 * 1 * (0.01 * 200 + 10 + 2) / 4.63.
   CHECK(p.ismc.speed.eps(4) == Approx(2.0 * 14.0 / 4.63));
   // Roll includes the residual reaction torque (K_Q/K_T) 200.
-  CHECK(p.ismc.speed.eps(3) == Approx(2.0 * 0.01 * (2.0 + 10.0 + 4.0 + 200.0 * 0.027 / 0.063) / 4.63));
+  CHECK(p.ismc.speed.eps(3) ==
+        Approx(2.0 * 0.01 * (2.0 + 10.0 + 4.0 + 200.0 * 0.027 / 0.063) / 4.63));
   CHECK(p.trigger.xi(3) == Approx(10));
 }

@@ -15,8 +15,7 @@ Eigen::Matrix<S, N, 1> constant(double v) {
 }
 }  // namespace
 
-TEMPLATE_TEST_CASE("gate: the first sample transmits every channel", "[trigger]", float,
-                   double) {
+TEMPLATE_TEST_CASE("gate: the first sample transmits every channel", "[trigger]", float, double) {
   using S = TestType;
   EventTriggerGate<S, 3> gate(constant<S, 3>(0.5), constant<S, 3>(100.0));
   Eigen::Matrix<S, 3, 1> tau(S(1), S(-2), S(0));  // far below the 100 dead band
@@ -54,8 +53,8 @@ TEMPLATE_TEST_CASE("gate: >= at the threshold's edge transmits, just below holds
   CHECK(gate.status().count[0] == 3u);
 }
 
-TEMPLATE_TEST_CASE("gate: xi alone is a dead band; sigma = xi = 0 is time-triggered",
-                   "[trigger]", float, double) {
+TEMPLATE_TEST_CASE("gate: xi alone is a dead band; sigma = xi = 0 is time-triggered", "[trigger]",
+                   float, double) {
   using S = TestType;
   EventTriggerGate<S, 1> band(constant<S, 1>(0.0), constant<S, 1>(2.0));
   Eigen::Matrix<S, 1, 1> tau;
@@ -75,8 +74,7 @@ TEMPLATE_TEST_CASE("gate: xi alone is a dead band; sigma = xi = 0 is time-trigge
   CHECK(every.status().count[0] == 10u);
 }
 
-TEMPLATE_TEST_CASE("gate: holds between events, counts and intervals", "[trigger]", float,
-                   double) {
+TEMPLATE_TEST_CASE("gate: holds between events, counts and intervals", "[trigger]", float, double) {
   using S = TestType;
   EventTriggerGate<S, 1> gate(constant<S, 1>(0.0), constant<S, 1>(1.0));
   Eigen::Matrix<S, 1, 1> tau;

@@ -8,29 +8,29 @@
 #include "uuvtrack/dynamics/vehicle_params.hpp"
 #include "uuvtrack/kinematics/euler_zyx.hpp"
 
-#define UUVTRACK_INSTANTIATE(S)                                                                   \
-  template struct uuvtrack::VehicleParams<S>;                                                     \
-  template class uuvtrack::Model<S>;                                                              \
-  template uuvtrack::ValidationResult uuvtrack::validate<S>(const uuvtrack::VehicleParams<S>&);   \
-  template S uuvtrack::sat<S>(S);                                                                 \
-  template uuvtrack::Vector6<S> uuvtrack::sat<uuvtrack::Vector6<S>>(                              \
-      const Eigen::MatrixBase<uuvtrack::Vector6<S>>&);                                            \
-  template S uuvtrack::clampSymmetric<S>(S, S);                                                   \
-  template uuvtrack::Matrix3<S> uuvtrack::Smtrx<uuvtrack::Vector3<S>>(                            \
-      const Eigen::MatrixBase<uuvtrack::Vector3<S>>&);                                            \
-  template S uuvtrack::wrapToPi<S>(S);                                                            \
-  template uuvtrack::Vector6<S> uuvtrack::poseError<S>(const uuvtrack::Vector6<S>&,               \
-                                                       const uuvtrack::Vector6<S>&);              \
-  template bool uuvtrack::allFinite<uuvtrack::Vector6<S>>(                                        \
-      const Eigen::MatrixBase<uuvtrack::Vector6<S>>&);                                            \
-  template bool uuvtrack::isFiniteScalar<S>(S);                                                   \
-  template uuvtrack::Matrix3<S> uuvtrack::Rzyx<S>(S, S, S);                                       \
-  template uuvtrack::AttitudeStatus uuvtrack::Tzyx<S>(S, S, uuvtrack::Matrix3<S>&, S);            \
-  template uuvtrack::Matrix3<S> uuvtrack::TzyxInv<S>(S, S);                                       \
-  template uuvtrack::AttitudeStatus uuvtrack::J<S>(const uuvtrack::Vector6<S>&,                   \
-                                                   uuvtrack::Matrix6<S>&, S);                     \
-  template uuvtrack::Matrix6<S> uuvtrack::Jinv<S>(const uuvtrack::Vector6<S>&);                   \
-  template uuvtrack::AttitudeStatus uuvtrack::etaDot<S>(                                          \
+#define UUVTRACK_INSTANTIATE(S)                                                                 \
+  template struct uuvtrack::VehicleParams<S>;                                                   \
+  template class uuvtrack::Model<S>;                                                            \
+  template uuvtrack::ValidationResult uuvtrack::validate<S>(const uuvtrack::VehicleParams<S>&); \
+  template S uuvtrack::sat<S>(S);                                                               \
+  template uuvtrack::Vector6<S> uuvtrack::sat<uuvtrack::Vector6<S>>(                            \
+      const Eigen::MatrixBase<uuvtrack::Vector6<S>>&);                                          \
+  template S uuvtrack::clampSymmetric<S>(S, S);                                                 \
+  template uuvtrack::Matrix3<S> uuvtrack::Smtrx<uuvtrack::Vector3<S>>(                          \
+      const Eigen::MatrixBase<uuvtrack::Vector3<S>>&);                                          \
+  template S uuvtrack::wrapToPi<S>(S);                                                          \
+  template uuvtrack::Vector6<S> uuvtrack::poseError<S>(const uuvtrack::Vector6<S>&,             \
+                                                       const uuvtrack::Vector6<S>&);            \
+  template bool uuvtrack::allFinite<uuvtrack::Vector6<S>>(                                      \
+      const Eigen::MatrixBase<uuvtrack::Vector6<S>>&);                                          \
+  template bool uuvtrack::isFiniteScalar<S>(S);                                                 \
+  template uuvtrack::Matrix3<S> uuvtrack::Rzyx<S>(S, S, S);                                     \
+  template uuvtrack::AttitudeStatus uuvtrack::Tzyx<S>(S, S, uuvtrack::Matrix3<S>&, S);          \
+  template uuvtrack::Matrix3<S> uuvtrack::TzyxInv<S>(S, S);                                     \
+  template uuvtrack::AttitudeStatus uuvtrack::J<S>(const uuvtrack::Vector6<S>&,                 \
+                                                   uuvtrack::Matrix6<S>&, S);                   \
+  template uuvtrack::Matrix6<S> uuvtrack::Jinv<S>(const uuvtrack::Vector6<S>&);                 \
+  template uuvtrack::AttitudeStatus uuvtrack::etaDot<S>(                                        \
       const uuvtrack::Vector6<S>&, const uuvtrack::Vector6<S>&, uuvtrack::Vector6<S>&, S);
 
 UUVTRACK_INSTANTIATE(float)

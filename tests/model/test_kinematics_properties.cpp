@@ -2,9 +2,9 @@
 // J^-1 inverts J, and the gimbal-lock guard keeps Tzyx/J finite and bounded.
 #include <cmath>
 
-#include <catch2/catch.hpp>
 #include <Eigen/Geometry>
 #include <Eigen/LU>
+#include <catch2/catch.hpp>
 
 #include "test_support.hpp"
 #include "uuvtrack/kinematics/euler_zyx.hpp"
@@ -19,7 +19,8 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr int kDraws = 500;
 }  // namespace
 
-TEMPLATE_TEST_CASE("Rzyx is orthonormal with determinant 1", "[kinematics][property]", float, double) {
+TEMPLATE_TEST_CASE("Rzyx is orthonormal with determinant 1", "[kinematics][property]", float,
+                   double) {
   using S = TestType;
   using M3 = uuvtrack::Matrix3<S>;
   Rng rng(101);
@@ -46,7 +47,8 @@ TEMPLATE_TEST_CASE("Rzyx is Rz(psi) Ry(theta) Rx(phi)", "[kinematics][property]"
   }
 }
 
-TEMPLATE_TEST_CASE("J Jinv = Jinv J = I away from gimbal lock", "[kinematics][property]", float, double) {
+TEMPLATE_TEST_CASE("J Jinv = Jinv J = I away from gimbal lock", "[kinematics][property]", float,
+                   double) {
   using S = TestType;
   using M6 = uuvtrack::Matrix6<S>;
   Rng rng(103);
@@ -100,7 +102,8 @@ TEMPLATE_TEST_CASE("Near theta = +-pi/2 Tzyx and J report kNearGimbalLock and st
         using std::cos;
         using std::sin;
         const S c = (cos(theta) < S(0)) ? -cmin : cmin;
-        CHECK(static_cast<double>(T(2, 2)) == Approx(static_cast<double>(cos(phi) / c)).epsilon(1e-6));
+        CHECK(static_cast<double>(T(2, 2)) ==
+              Approx(static_cast<double>(cos(phi) / c)).epsilon(1e-6));
         CHECK(static_cast<double>(T(0, 1)) ==
               Approx(static_cast<double>(sin(phi) * sin(theta) / c)).epsilon(1e-6).margin(1e-6));
 

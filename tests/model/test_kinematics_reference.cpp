@@ -31,11 +31,11 @@ const json& referenceData() {
 }
 
 // Every test starts with this: a missing or unreadable file is a failure, never a skip.
-#define LOAD_REFERENCE(ref)                                                                \
-  const json& ref = referenceData();                                                       \
-  if (ref.is_null() || ref.is_discarded())                                                 \
-    FAIL("reference data missing or not valid JSON: " << referencePath()                   \
-                                                      << " (set -DUUVTRACK_REFERENCE_DIR)")
+#define LOAD_REFERENCE(ref)                                            \
+  const json& ref = referenceData();                                   \
+  if (ref.is_null() || ref.is_discarded())                             \
+  FAIL("reference data missing or not valid JSON: " << referencePath() \
+                                                    << " (set -DUUVTRACK_REFERENCE_DIR)")
 
 template <class S, int R, int C>
 Eigen::Matrix<S, R, C> matrixFrom(const json& j) {
@@ -83,8 +83,8 @@ Eigen::Matrix<double, 6, 6> m2c(const Eigen::Matrix<double, 6, 6>& M_in,
 
 }  // namespace
 
-TEMPLATE_TEST_CASE("Rzyx, Tzyx, J, J nu and Jinv match the reference cases", "[kinematics][reference]",
-                   float, double) {
+TEMPLATE_TEST_CASE("Rzyx, Tzyx, J, J nu and Jinv match the reference cases",
+                   "[kinematics][reference]", float, double) {
   using S = TestType;
   LOAD_REFERENCE(ref);
   const json& cases = ref.at("kinematics_cases");
@@ -116,8 +116,8 @@ TEMPLATE_TEST_CASE("Rzyx, Tzyx, J, J nu and Jinv match the reference cases", "[k
   }
 }
 
-TEMPLATE_TEST_CASE("g(eta) matches Fossen's gvect for the neutrally buoyant set", "[dynamics][reference]",
-                   float, double) {
+TEMPLATE_TEST_CASE("g(eta) matches Fossen's gvect for the neutrally buoyant set",
+                   "[dynamics][reference]", float, double) {
   using S = TestType;
   LOAD_REFERENCE(ref);
   // "remus100_pvs": W = B, r_bb = 0, r_bg = (0, 0, zG): exactly the paper's case, modelled as
@@ -150,7 +150,8 @@ TEMPLATE_TEST_CASE("g(eta) matches Fossen's gvect for the neutrally buoyant set"
   }
 }
 
-TEMPLATE_TEST_CASE("Smtrx matches the reference skew matrices", "[core][reference]", float, double) {
+TEMPLATE_TEST_CASE("Smtrx matches the reference skew matrices", "[core][reference]", float,
+                   double) {
   using S = TestType;
   LOAD_REFERENCE(ref);
   const json& cases = ref.at("smtrx_cases");
@@ -224,7 +225,8 @@ TEST_CASE("The test's own m2c reproduces every reference C(nu)", "[dynamics][ref
   CHECK(compared >= 8);
 }
 
-TEST_CASE("Model C(nu) nu with coriolis_factor 1 is Fossen's m2c of its M", "[dynamics][reference]") {
+TEST_CASE("Model C(nu) nu with coriolis_factor 1 is Fossen's m2c of its M",
+          "[dynamics][reference]") {
   LOAD_REFERENCE(ref);
   // (a) Any reference set with this model's structure is compared directly.
   int direct = 0;

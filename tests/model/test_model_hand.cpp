@@ -28,8 +28,9 @@
 //   heave: w_dot = 12.5625 / 125 = 0.1005
 //   yaw:   r_dot = 2.315 / 4.63  = 0.5
 //   (u, q): [125 6.25; 6.25 4.63] (u_dot, q_dot) = (13, -25.8), det = 578.75 - 39.0625 = 539.6875
-//          u_dot = (4.63*13 - 6.25*(-25.8)) / det = (60.19 + 161.25) / 539.6875 = 0.41031152287203243
-//          q_dot = (125*(-25.8) - 6.25*13) / det = -3306.25 / 539.6875      = -6.1262304574406485
+//          u_dot = (4.63*13 - 6.25*(-25.8)) / det = (60.19 + 161.25) / 539.6875 =
+//          0.41031152287203243 q_dot = (125*(-25.8) - 6.25*13) / det = -3306.25 / 539.6875      =
+//          -6.1262304574406485
 //   (v, p): [125 s; s 4.63] (v_dot, p_dot) = (0, R3), s = -6.25 (kFossen) or +6.25 (kPaperPrinted)
 //          v_dot = -s R3 / det,  p_dot = 125 R3 / det
 //          kPaperFactor, R3 = -2.180913344372192: v_dot = -/+0.02525666872463453 (Fossen/printed),
@@ -103,7 +104,8 @@ TEMPLATE_TEST_CASE("Hand case: accelerations() with the paper's (1 + KQ/KT) roll
   REQUIRE(p.sway_roll_coupling == SwayRollCoupling::kFossen);
   const uuvtrack::Model<S> model(p);
   const uuvtrack::Vector6<S> nu_dot = model.accelerations(hc.eta, hc.nu, hc.tau, hc.tau_d);
-  CHECK(scaledError(nu_dot, expectedNuDot(-0.02525666872463453, -0.5051333744926906)) <= handTol<S>());
+  CHECK(scaledError(nu_dot, expectedNuDot(-0.02525666872463453, -0.5051333744926906)) <=
+        handTol<S>());
 }
 
 TEMPLATE_TEST_CASE("Hand case: the sway/roll coupling sign flips only v_dot", "[dynamics]", float,
@@ -114,7 +116,8 @@ TEMPLATE_TEST_CASE("Hand case: the sway/roll coupling sign flips only v_dot", "[
   p.sway_roll_coupling = SwayRollCoupling::kPaperPrinted;
   const uuvtrack::Model<S> model(p);
   const uuvtrack::Vector6<S> nu_dot = model.accelerations(hc.eta, hc.nu, hc.tau, hc.tau_d);
-  CHECK(scaledError(nu_dot, expectedNuDot(+0.02525666872463453, -0.5051333744926906)) <= handTol<S>());
+  CHECK(scaledError(nu_dot, expectedNuDot(+0.02525666872463453, -0.5051333744926906)) <=
+        handTol<S>());
 }
 
 TEMPLATE_TEST_CASE("Hand case: accelerations() for each ReactionTorque option", "[dynamics]", float,

@@ -3,8 +3,8 @@
 // consistent with the equation of motion, actuationInverse() inverts actuation().
 #include <cmath>
 
-#include <catch2/catch.hpp>
 #include <Eigen/Eigenvalues>
+#include <catch2/catch.hpp>
 
 #include "test_support.hpp"
 #include "uuvtrack/dynamics/model.hpp"
@@ -56,7 +56,8 @@ TEMPLATE_TEST_CASE("M is symmetric positive definite for both sway/roll coupling
                    "[dynamics][property]", float, double) {
   using S = TestType;
   Rng rng(201);
-  for (const SwayRollCoupling coupling : {SwayRollCoupling::kFossen, SwayRollCoupling::kPaperPrinted}) {
+  for (const SwayRollCoupling coupling :
+       {SwayRollCoupling::kFossen, SwayRollCoupling::kPaperPrinted}) {
     for (int k = 0; k < 100; ++k) {
       uuvtrack::VehicleParams<S> p = (k == 0) ? uuvtrack::VehicleParams<S>() : randomParams<S>(rng);
       p.sway_roll_coupling = coupling;
@@ -64,7 +65,8 @@ TEMPLATE_TEST_CASE("M is symmetric positive definite for both sway/roll coupling
       const uuvtrack::Model<S> model(p);
       const uuvtrack::Matrix6<S>& M = model.M();
       CHECK(scaledError(M, M.transpose()) == 0.0);
-      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eig(M.template cast<double>());
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eig(
+          M.template cast<double>());
       CHECK(eig.eigenvalues().minCoeff() > 0.0);
       // The couplings sit where eq. (6) puts them, with the chosen sign (M-6).
       const S mz = p.m0 * p.zG;
@@ -158,7 +160,8 @@ TEMPLATE_TEST_CASE("accelerations() satisfies M nu_dot + b(eta, nu) = A(tau) + t
        {ReactionTorque::kPaperFactor, ReactionTorque::kMainPropeller, ReactionTorque::kNone}) {
     for (const SwayRollCoupling sr : {SwayRollCoupling::kFossen, SwayRollCoupling::kPaperPrinted}) {
       for (int n = 0; n < 100; ++n) {
-        uuvtrack::VehicleParams<S> p = (n == 0) ? uuvtrack::VehicleParams<S>() : randomParams<S>(rng);
+        uuvtrack::VehicleParams<S> p =
+            (n == 0) ? uuvtrack::VehicleParams<S>() : randomParams<S>(rng);
         p.reaction_torque = rt;
         p.sway_roll_coupling = sr;
         const uuvtrack::Model<S> model(p);
@@ -171,11 +174,11 @@ TEMPLATE_TEST_CASE("accelerations() satisfies M nu_dot + b(eta, nu) = A(tau) + t
         const uuvtrack::Vector6<S> rhs = model.actuation(tau) + tau_d;
         // Relative to the size of the forces involved (up to ~1e3 N).
         const double scale = 1.0 + static_cast<double>(rhs.cwiseAbs().maxCoeff() +
-                                                        model.bias(eta, nu).cwiseAbs().maxCoeff());
+                                                       model.bias(eta, nu).cwiseAbs().maxCoeff());
         CHECK(scaledError(lhs, rhs) <= 10 * tol<S>() * scale);
         // bias() is the sum of its three parts.
-        CHECK(scaledError(model.bias(eta, nu),
-                          model.coriolis(nu) + model.damping(nu) + model.restoring(eta)) <= tol<S>());
+        CHECK(scaledError(model.bias(eta, nu), model.coriolis(nu) + model.damping(nu) +
+                                                   model.restoring(eta)) <= tol<S>());
       }
     }
   }
@@ -207,9 +210,11 @@ TEST_CASE("accelerations(): finite differences in tau and tau_d give M^-1 A and 
     for (int j = 0; j < 6; ++j) {
       const uuvtrack::Vector6<double> e = uuvtrack::Vector6<double>::Unit(j) * h;
       d_tau.col(j) = (model.accelerations(eta, nu, tau + e, tau_d) -
-                      model.accelerations(eta, nu, tau - e, tau_d)) / (2 * h);
+                      model.accelerations(eta, nu, tau - e, tau_d)) /
+                     (2 * h);
       d_tau_d.col(j) = (model.accelerations(eta, nu, tau, tau_d + e) -
-                        model.accelerations(eta, nu, tau, tau_d - e)) / (2 * h);
+                        model.accelerations(eta, nu, tau, tau_d - e)) /
+                       (2 * h);
     }
     CHECK(scaledError(d_tau, Minv * A) <= 1e-9);
     CHECK(scaledError(d_tau_d, Minv) <= 1e-9);
@@ -235,8 +240,9 @@ TEMPLATE_TEST_CASE("Power balance: nu^T M nu_dot = nu^T (A(tau) + tau_d - D(nu) 
     const uuvtrack::Vector6<S> f =
         model.actuation(tau) + tau_d - model.damping(nu) - model.restoring(eta);
     const S rhs = nu.dot(f);
-    const double scale = 1.0 + static_cast<double>(nu.cwiseAbs().dot(f.cwiseAbs()) +
-                                                    nu.cwiseAbs().dot(model.coriolis(nu).cwiseAbs()));
+    const double scale =
+        1.0 + static_cast<double>(nu.cwiseAbs().dot(f.cwiseAbs()) +
+                                  nu.cwiseAbs().dot(model.coriolis(nu).cwiseAbs()));
     CHECK(std::abs(static_cast<double>(lhs - rhs)) <= 10.0 * tol<S>() * scale);
   }
 }

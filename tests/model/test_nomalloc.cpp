@@ -27,8 +27,8 @@ inline std::atomic<long> eigen_assert_failures{0};
 inline std::atomic<long> new_calls{0};
 }  // namespace nomalloc_test
 
-#define eigen_assert(x)                                             \
-  do {                                                              \
+#define eigen_assert(x)                                                \
+  do {                                                                 \
     if (!static_cast<bool>(x)) ++nomalloc_test::eigen_assert_failures; \
   } while (false)
 
@@ -112,8 +112,8 @@ TEST_CASE("The allocation counter sees operator new (the detector works)", "[dyn
   CHECK(nomalloc_test::new_calls.load() - before == 1);
 }
 
-TEMPLATE_TEST_CASE("Model, J, Jinv and accelerations() do not touch the heap", "[dynamics][nomalloc]",
-                   float, double) {
+TEMPLATE_TEST_CASE("Model, J, Jinv and accelerations() do not touch the heap",
+                   "[dynamics][nomalloc]", float, double) {
   using S = TestType;
   using V6 = uuvtrack::Vector6<S>;
   V6 eta, nu, tau, tau_d;

@@ -26,7 +26,8 @@ double scaledError(const Eigen::MatrixBase<DA>& a, const Eigen::MatrixBase<DB>& 
   for (Eigen::Index i = 0; i < a.rows(); ++i) {
     for (Eigen::Index j = 0; j < a.cols(); ++j) {
       const double ref = static_cast<double>(b(i, j));
-      const double err = std::abs(static_cast<double>(a(i, j)) - ref) / std::max(1.0, std::abs(ref));
+      const double err =
+          std::abs(static_cast<double>(a(i, j)) - ref) / std::max(1.0, std::abs(ref));
       if (std::isnan(err)) return HUGE_VAL;  // a NaN entry is always a failure
       if (err > worst) worst = err;
     }
@@ -40,7 +41,9 @@ class Rng {
  public:
   explicit Rng(unsigned seed) : gen_(seed) {}
 
-  double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(gen_); }
+  double uniform(double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(gen_);
+  }
 
   template <class S>
   uuvtrack::Vector6<S> vector6(double lo, double hi) {

@@ -95,6 +95,7 @@ TEST_CASE("bad input: uuvsim run exits 2 with the message and writes nothing",
   for (const Row& r : readTable()) {
     const fs::path out = box / "out";
     const fs::path log = box / "log.txt";
+    fs::remove_all(out);  // each row on its own: one that wrongly writes must not hide others
     // Run from tests/badinput with a relative name, so the message starts with it.
     const std::string cmd = "cd '" + kBadDir.string() + "' && '" + UUVSIM_EXE + "' run '" + r.file +
                             "' --out '" + out.string() + "' > '" + log.string() + "' 2>&1";

@@ -25,8 +25,8 @@ extern "C" {
 
 int uuvtrack_init(uuvtrack_kind kind) {
   if (static_cast<unsigned>(kind) > 3u) return UUVTRACK_ERR_ARGUMENT;
-  const uuvtrack::ControllerParams<float> params = uuvtrack::defaultControllerParams<float>(
-      static_cast<uuvtrack::ControllerKind>(kind));
+  const uuvtrack::ControllerParams<float> params =
+      uuvtrack::defaultControllerParams<float>(static_cast<uuvtrack::ControllerKind>(kind));
   const uuvtrack::ValidationResult valid = uuvtrack::validate(params);
   if (!valid.ok) {
     g_error_field = valid.field;

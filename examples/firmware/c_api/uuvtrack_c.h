@@ -30,10 +30,10 @@ typedef enum uuvtrack_kind {
 /* Return codes. */
 typedef enum uuvtrack_result {
   UUVTRACK_OK = 0,
-  UUVTRACK_REJECTED = 1,           /* step: input rejected (non-finite or t not increasing); tau held */
+  UUVTRACK_REJECTED = 1, /* step: input rejected (non-finite or t not increasing); tau held */
   UUVTRACK_ERR_NOT_INITIALISED = -1,
-  UUVTRACK_ERR_ARGUMENT = -2,      /* null pointer or unknown kind */
-  UUVTRACK_ERR_PARAMETERS = -3     /* init: the parameter set failed validate() */
+  UUVTRACK_ERR_ARGUMENT = -2,  /* null pointer or unknown kind */
+  UUVTRACK_ERR_PARAMETERS = -3 /* init: the parameter set failed validate() */
 } uuvtrack_result;
 
 /* The reference at one instant: eta_d [m, rad] and its first two time derivatives. */
@@ -45,17 +45,17 @@ typedef struct uuvtrack_reference {
 
 /* What the latest uuvtrack_step() did (uuvtrack::ControllerStatus and the trigger counters). */
 typedef struct uuvtrack_status {
-  float tau_computed[UUVTRACK_C_DOF];  /* saturated control-law output [N, N m] */
-  float tau_sent[UUVTRACK_C_DOF];      /* what the actuators hold after the gate [N, N m] */
-  float nu_d[UUVTRACK_C_DOF];          /* virtual velocity of the location loop [m/s, rad/s] */
-  float s_location[UUVTRACK_C_DOF];    /* location-loop sliding variables */
-  float s_speed[UUVTRACK_C_DOF];       /* speed-loop sliding variables */
-  uint32_t event_count[UUVTRACK_C_DOF];/* transmissions per channel since init/reset */
-  uint8_t triggered[UUVTRACK_C_DOF];   /* 1: channel transmitted at this step */
-  uint8_t saturated[UUVTRACK_C_DOF];   /* 1: |tau| reached the limit before clipping */
-  uint8_t near_gimbal_lock;            /* 1: |cos theta| below the guard */
-  uint8_t input_rejected;              /* 1: this step's input was rejected, output held */
-  uint32_t rejected_samples;           /* rejected steps since init/reset */
+  float tau_computed[UUVTRACK_C_DOF];   /* saturated control-law output [N, N m] */
+  float tau_sent[UUVTRACK_C_DOF];       /* what the actuators hold after the gate [N, N m] */
+  float nu_d[UUVTRACK_C_DOF];           /* virtual velocity of the location loop [m/s, rad/s] */
+  float s_location[UUVTRACK_C_DOF];     /* location-loop sliding variables */
+  float s_speed[UUVTRACK_C_DOF];        /* speed-loop sliding variables */
+  uint32_t event_count[UUVTRACK_C_DOF]; /* transmissions per channel since init/reset */
+  uint8_t triggered[UUVTRACK_C_DOF];    /* 1: channel transmitted at this step */
+  uint8_t saturated[UUVTRACK_C_DOF];    /* 1: |tau| reached the limit before clipping */
+  uint8_t near_gimbal_lock;             /* 1: |cos theta| below the guard */
+  uint8_t input_rejected;               /* 1: this step's input was rejected, output held */
+  uint32_t rejected_samples;            /* rejected steps since init/reset */
 } uuvtrack_status;
 
 /* Builds the controller of `kind` with uuvtrack::defaultControllerParams<float>(kind)

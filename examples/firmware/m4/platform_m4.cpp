@@ -36,9 +36,15 @@ inline std::uint32_t semihost(std::uint32_t op, const void* arg) {
 }
 
 // SysTick registers (ARMv7-M Architecture Reference Manual, B3.3).
-volatile std::uint32_t& systCsr() { return *reinterpret_cast<volatile std::uint32_t*>(0xE000E010u); }
-volatile std::uint32_t& systRvr() { return *reinterpret_cast<volatile std::uint32_t*>(0xE000E014u); }
-volatile std::uint32_t& systCvr() { return *reinterpret_cast<volatile std::uint32_t*>(0xE000E018u); }
+volatile std::uint32_t& systCsr() {
+  return *reinterpret_cast<volatile std::uint32_t*>(0xE000E010u);
+}
+volatile std::uint32_t& systRvr() {
+  return *reinterpret_cast<volatile std::uint32_t*>(0xE000E014u);
+}
+volatile std::uint32_t& systCvr() {
+  return *reinterpret_cast<volatile std::uint32_t*>(0xE000E018u);
+}
 constexpr std::uint32_t kSysTickMask = 0x00FFFFFFu;
 
 // Calibration, in ticks per 1024 instructions, and the ticks two back-to-back samples cost.
@@ -73,8 +79,8 @@ extern "C" {
 void fw_write(const char* s) { semihost(kSysWrite0, s); }
 
 void fw_exit(int code) {
-  semihost(kSysExit, reinterpret_cast<const void*>(
-                         code == 0 ? kAdpStoppedApplicationExit : kAdpStoppedRunTimeError));
+  semihost(kSysExit, reinterpret_cast<const void*>(code == 0 ? kAdpStoppedApplicationExit
+                                                             : kAdpStoppedRunTimeError));
   for (;;) asm volatile("wfi");
 }
 

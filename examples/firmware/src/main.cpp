@@ -112,8 +112,7 @@ __attribute__((noinline)) const Vec6& controllerStep(Scalar t, const Vec6& eta, 
 
 // Builds the controller of `kind` (the parameters only live on the stack here).
 __attribute__((noinline)) bool setup(fw_line& line, uuvtrack::ControllerKind kind) {
-  const uuvtrack::ControllerParams<Scalar> params =
-      uuvtrack::defaultControllerParams<Scalar>(kind);
+  const uuvtrack::ControllerParams<Scalar> params = uuvtrack::defaultControllerParams<Scalar>(kind);
   const uuvtrack::ValidationResult valid = uuvtrack::validate(params);
   if (!valid.ok) {
     fw_line_str(&line, "E invalid parameter ");
@@ -219,7 +218,8 @@ int main() {
   fw_counter_init();
   const std::uint32_t ticks_per_1024 = fw_counter_calibrate();
 
-  fw_line_str(&line, "# uuvtrack firmware example: scenario 1, T = 0.1 s, 100 s; E = EDLISMC, D = DLISMC");
+  fw_line_str(&line,
+              "# uuvtrack firmware example: scenario 1, T = 0.1 s, 100 s; E = EDLISMC, D = DLISMC");
   fw_line_flush(&line);
 
   RunResult edlismc, dlismc;

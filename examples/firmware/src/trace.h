@@ -17,7 +17,10 @@ typedef struct fw_line {
   uint32_t len;
 } fw_line;
 
-static inline void fw_line_clear(fw_line* l) { l->len = 0; l->buf[0] = '\0'; }
+static inline void fw_line_clear(fw_line* l) {
+  l->len = 0;
+  l->buf[0] = '\0';
+}
 
 static inline void fw_line_char(fw_line* l, char c) {
   if (l->len + 1u < sizeof l->buf) {
@@ -69,7 +72,8 @@ static inline void fw_line_fixed(fw_line* l, float x, int decimals) {
   fw_line_u32(l, ip);
   if (decimals > 0) {
     fw_line_char(l, '.');
-    for (uint32_t d = scale / 10u; d > 0u; d /= 10u) fw_line_char(l, (char)('0' + (int)((fp / d) % 10u)));
+    for (uint32_t d = scale / 10u; d > 0u; d /= 10u)
+      fw_line_char(l, (char)('0' + (int)((fp / d) % 10u)));
   }
 }
 

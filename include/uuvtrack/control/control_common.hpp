@@ -20,8 +20,8 @@ inline bool controlInputsValid(Scalar t, bool has_previous, Scalar t_previous,
   using std::isfinite;
   if (!isfinite(t)) return false;
   if (has_previous && !(t > t_previous)) return false;
-  return eta.allFinite() && nu.allFinite() && ref.eta_d.allFinite() &&
-         ref.eta_d_dot.allFinite() && ref.eta_d_ddot.allFinite();
+  return eta.allFinite() && nu.allFinite() && ref.eta_d.allFinite() && ref.eta_d_dot.allFinite() &&
+         ref.eta_d_ddot.allFinite();
 }
 
 /// Clips every channel of tau_raw to [-tau_max, tau_max]; saturated[i] is set when

@@ -24,16 +24,17 @@ namespace uuvtrack {
 /// What one Controller::update() did, for logging. Filled at every update().
 template <class Scalar>
 struct ControllerStatus {
-  Vector6<Scalar> tau_computed;   ///< saturated output of the control law at this sample [N, N m]
-  Vector6<Scalar> tau_sent;       ///< what the actuators hold after the gate [N, N m]
-  Vector6<Scalar> nu_d;           ///< virtual velocity (DLISMC, DLPID); J^-1 eta_d_dot for PID
-  Vector6<Scalar> s_location;     ///< location-loop sliding variables (zeros for PID/DLPID)
-  Vector6<Scalar> s_speed;        ///< speed-loop sliding variables (zeros for PID/DLPID)
-  std::array<bool, 6> triggered;  ///< transmitted at this sample (all true for time-triggered kinds)
+  Vector6<Scalar> tau_computed;  ///< saturated output of the control law at this sample [N, N m]
+  Vector6<Scalar> tau_sent;      ///< what the actuators hold after the gate [N, N m]
+  Vector6<Scalar> nu_d;          ///< virtual velocity (DLISMC, DLPID); J^-1 eta_d_dot for PID
+  Vector6<Scalar> s_location;    ///< location-loop sliding variables (zeros for PID/DLPID)
+  Vector6<Scalar> s_speed;       ///< speed-loop sliding variables (zeros for PID/DLPID)
+  std::array<bool, 6>
+      triggered;  ///< transmitted at this sample (all true for time-triggered kinds)
   std::array<bool, 6> saturated;  ///< |tau| reached tau_max before clipping
   AttitudeStatus attitude;        ///< kNearGimbalLock when |cos theta| < cos_theta_min
-  bool input_rejected;            ///< non-finite eta/nu/reference or bad t at this sample: output held
-  std::uint32_t rejected_samples; ///< count of such samples since reset()
+  bool input_rejected;  ///< non-finite eta/nu/reference or bad t at this sample: output held
+  std::uint32_t rejected_samples;  ///< count of such samples since reset()
 };
 
 /// The controller selected by ControllerParams::kind:
@@ -61,8 +62,7 @@ class Controller {
         dlpid_(params),
         gate_(params.kind == ControllerKind::kEdlismc ? params.trigger.sigma : Vec6(Vec6::Zero()),
               params.kind == ControllerKind::kEdlismc ? params.trigger.xi : Vec6(Vec6::Zero()),
-              params.kind == ControllerKind::kEdlismc ? params.trigger.min_interval
-                                                      : Scalar(0)) {
+              params.kind == ControllerKind::kEdlismc ? params.trigger.min_interval : Scalar(0)) {
     reset();
   }
 

@@ -65,8 +65,10 @@ struct DualLoopIsmcParams {
 template <class Scalar_>
 struct EventTriggerParams {
   using Scalar = Scalar_;
-  Vector6<Scalar> sigma = Vector6<Scalar>::Constant(Scalar(0.01));  ///< relative threshold [-], Table 2
-  Vector6<Scalar> xi = Vector6<Scalar>::Constant(Scalar(10));       ///< absolute threshold [N, N m], Table 2
+  Vector6<Scalar> sigma =
+      Vector6<Scalar>::Constant(Scalar(0.01));  ///< relative threshold [-], Table 2
+  Vector6<Scalar> xi =
+      Vector6<Scalar>::Constant(Scalar(10));  ///< absolute threshold [N, N m], Table 2
   Scalar min_interval = Scalar(0);  ///< minimum inter-event time per channel [s] (0: one period)
 };
 
@@ -94,14 +96,14 @@ template <class Scalar_>
 struct ControllerParams {
   using Scalar = Scalar_;
   ControllerKind kind = ControllerKind::kEdlismc;
-  Scalar period = Scalar(0.1);                    ///< control period T [s], Sec. 5.1
-  Scalar tau_max = Scalar(200);                   ///< thrust limit per channel [N, N m], Sec. 5.1
-  Scalar cos_theta_min = Scalar(1e-3);            ///< gimbal-lock guard on |cos theta| [-]
-  VehicleParams<Scalar> model;                    ///< the controller's model of the vehicle
-  DualLoopIsmcParams<Scalar> ismc;                ///< used by kEdlismc and kDlismc
-  EventTriggerParams<Scalar> trigger;             ///< used by kEdlismc
-  PidParams<Scalar> pid;                          ///< used by kPid
-  DualLoopPidParams<Scalar> dlpid;                ///< used by kDlpid
+  Scalar period = Scalar(0.1);          ///< control period T [s], Sec. 5.1
+  Scalar tau_max = Scalar(200);         ///< thrust limit per channel [N, N m], Sec. 5.1
+  Scalar cos_theta_min = Scalar(1e-3);  ///< gimbal-lock guard on |cos theta| [-]
+  VehicleParams<Scalar> model;          ///< the controller's model of the vehicle
+  DualLoopIsmcParams<Scalar> ismc;      ///< used by kEdlismc and kDlismc
+  EventTriggerParams<Scalar> trigger;   ///< used by kEdlismc
+  PidParams<Scalar> pid;                ///< used by kPid
+  DualLoopPidParams<Scalar> dlpid;      ///< used by kDlpid
 };
 
 }  // namespace uuvtrack

@@ -83,8 +83,8 @@ inline ControllerParams<Scalar> table2ControllerParams() {
   p.trigger.xi = vec6<Scalar>(10.0, 10.0);
   const Vector6<Scalar> tau_dM = vec6<Scalar>(10, 9, 3, 4, 2, 6);
   const Scalar tau_M = Scalar(200);
-  const Vector6<Scalar> m_jj = vec6<Scalar>(p.model.m0, p.model.m0, p.model.m0, p.model.Ixx,
-                                            p.model.Iyy, p.model.Izz);
+  const Vector6<Scalar> m_jj =
+      vec6<Scalar>(p.model.m0, p.model.m0, p.model.m0, p.model.Ixx, p.model.Iyy, p.model.Izz);
   for (int j = 0; j < 6; ++j) {
     Scalar bound = p.trigger.sigma(j) * tau_M + p.trigger.xi(j) + tau_dM(j);
     if (j == 3) bound += p.model.torqueRatio() * tau_M;

@@ -21,12 +21,23 @@ inline bool sameName(const char* a, const char* b) {
 /// Dotted path "model.<field>" of a field name reported by validate(VehicleParams).
 inline const char* modelFieldPath(const char* name) {
   static const char* const kPairs[][2] = {
-      {"m0", "model.m0"},     {"zG", "model.zG"},   {"g", "model.g"},
-      {"Ixx", "model.Ixx"},   {"Iyy", "model.Iyy"}, {"Izz", "model.Izz"},
-      {"Ip", "model.Ip"},     {"Iq", "model.Iq"},   {"Ir", "model.Ir"},
-      {"KQ", "model.KQ"},     {"KT", "model.KT"},   {"dt1", "model.dt1"},
-      {"dt2", "model.dt2"},   {"d1", "model.d1"},   {"d2", "model.d2"},
-      {"tau_max", "model.tau_max"},                 {"coriolis_factor", "model.coriolis_factor"},
+      {"m0", "model.m0"},
+      {"zG", "model.zG"},
+      {"g", "model.g"},
+      {"Ixx", "model.Ixx"},
+      {"Iyy", "model.Iyy"},
+      {"Izz", "model.Izz"},
+      {"Ip", "model.Ip"},
+      {"Iq", "model.Iq"},
+      {"Ir", "model.Ir"},
+      {"KQ", "model.KQ"},
+      {"KT", "model.KT"},
+      {"dt1", "model.dt1"},
+      {"dt2", "model.dt2"},
+      {"d1", "model.d1"},
+      {"d2", "model.d2"},
+      {"tau_max", "model.tau_max"},
+      {"coriolis_factor", "model.coriolis_factor"},
   };
   for (const auto& pair : kPairs)
     if (sameName(pair[0], name)) return pair[1];

@@ -74,9 +74,9 @@ class DualLoopIsmc {
     return tau_;
   }
 
-  const Vec6& tau() const { return tau_; }             ///< last valid clipped thrust
-  const Vec6& nuDDot() const { return nu_d_dot_; }     ///< nu_d_dot used at the last sample
-  bool inputRejected() const { return rejected_; }     ///< the latest update() was rejected
+  const Vec6& tau() const { return tau_; }          ///< last valid clipped thrust
+  const Vec6& nuDDot() const { return nu_d_dot_; }  ///< nu_d_dot used at the last sample
+  bool inputRejected() const { return rejected_; }  ///< the latest update() was rejected
   const LocationLoop<Scalar>& location() const { return location_; }
   const SpeedLoop<Scalar>& speed() const { return speed_; }
 

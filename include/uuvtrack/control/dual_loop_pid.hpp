@@ -49,8 +49,7 @@ class DualLoopPid {
     const Vec6 nu_d = Jinv(eta) * (ref.eta_d_dot - g_.kp_location.cwiseProduct(e) -
                                    g_.ki_location.cwiseProduct(int_e_));
     const Vec6 e_nu = nu - nu_d;
-    const Vec6 tau_raw =
-        -(g_.kp_speed.cwiseProduct(e_nu) + g_.ki_speed.cwiseProduct(int_e_nu_));
+    const Vec6 tau_raw = -(g_.kp_speed.cwiseProduct(e_nu) + g_.ki_speed.cwiseProduct(int_e_nu_));
     const Vec6 next_e = int_e_ + T_ * e;
     const Vec6 next_e_nu = int_e_nu_ + T_ * e_nu;
     if (!tau_raw.allFinite() || !next_e.allFinite() || !next_e_nu.allFinite()) {

@@ -62,8 +62,8 @@ class LocationLoop {
     const Vec6 h = initialized_ ? h_ : Vec6(-p_.alpha1.cwiseProduct(e_));
     h_used_ = h;
     s_ = p_.alpha1.cwiseProduct(e_) + h;
-    const Vec6 rate = p_.alpha2.cwiseQuotient(p_.alpha1);    // K = alpha2/alpha1 [1/s]
-    const Vec6 reach = p_.eps.cwiseQuotient(p_.alpha1);      // eps/alpha1
+    const Vec6 rate = p_.alpha2.cwiseQuotient(p_.alpha1);  // K = alpha2/alpha1 [1/s]
+    const Vec6 reach = p_.eps.cwiseQuotient(p_.alpha1);    // eps/alpha1
     const Vec6 sat_s = sat(s_);
     eta_dot_star_ = ref.eta_d_dot - rate.cwiseProduct(e_) - reach.cwiseProduct(sat_s);
     // The sines and cosines of the attitude, once for J, J^-1 and d/dt J^-1; the block-
@@ -95,8 +95,9 @@ class LocationLoop {
     Vector3<Scalar> w_cross_vd;  // omega x (R^T eta_dot*_1:3)
     w_cross_vd << q * d - r * b, r * a - p * d, p * b - q * a;
     nu_d_dot_.template head<3>() = R.transpose() * eta_ddot_star.template head<3>() - w_cross_vd;
-    nu_d_dot_.template tail<3>() = Ti * eta_ddot_star.template tail<3>() +
-                                   TzyxInvDot(c, eta_dot(3), eta_dot(4)) * eta_dot_star_.template tail<3>();
+    nu_d_dot_.template tail<3>() =
+        Ti * eta_ddot_star.template tail<3>() +
+        TzyxInvDot(c, eta_dot(3), eta_dot(4)) * eta_dot_star_.template tail<3>();
 
     h_next_ = h + T_ * p_.alpha2.cwiseProduct(e_);
     return nu_d_;
@@ -128,18 +129,18 @@ class LocationLoop {
   static Matrix3<Scalar> TzyxInvDot(const EulerTrig<Scalar>& c, Scalar phi_dot, Scalar th_dot) {
     const Scalar cphi = c.cphi, sphi = c.sphi, cth = c.cth, sth = c.sth;
     Matrix3<Scalar> dT;
-    dT << Scalar(0), Scalar(0), -cth * th_dot,                                     //
-        Scalar(0), -sphi * phi_dot, cth * cphi * phi_dot - sth * sphi * th_dot,    //
+    dT << Scalar(0), Scalar(0), -cth * th_dot,                                   //
+        Scalar(0), -sphi * phi_dot, cth * cphi * phi_dot - sth * sphi * th_dot,  //
         Scalar(0), -cphi * phi_dot, -cth * sphi * phi_dot - sth * cphi * th_dot;
     return dT;
   }
 
-  const Vec6& error() const { return e_; }                 ///< e = eta - eta_d [m, rad]
-  const Vec6& surface() const { return s_; }               ///< S at the latest compute()
-  const Vec6& integral() const { return h_; }              ///< committed h [m, rad]
-  const Vec6& nuD() const { return nu_d_; }                ///< nu_d [m/s, rad/s]
-  const Vec6& nuDDot() const { return nu_d_dot_; }         ///< analytic nu_d_dot
-  const Vec6& etaDotStar() const { return eta_dot_star_; } ///< eta_dot* [m/s, rad/s]
+  const Vec6& error() const { return e_; }                  ///< e = eta - eta_d [m, rad]
+  const Vec6& surface() const { return s_; }                ///< S at the latest compute()
+  const Vec6& integral() const { return h_; }               ///< committed h [m, rad]
+  const Vec6& nuD() const { return nu_d_; }                 ///< nu_d [m/s, rad/s]
+  const Vec6& nuDDot() const { return nu_d_dot_; }          ///< analytic nu_d_dot
+  const Vec6& etaDotStar() const { return eta_dot_star_; }  ///< eta_dot* [m/s, rad/s]
   AttitudeStatus attitude() const { return attitude_; }
   bool initialized() const { return initialized_; }
   const IsmcLoopParams<Scalar>& gains() const { return p_; }

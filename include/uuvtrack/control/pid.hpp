@@ -26,7 +26,9 @@ class Pid {
   using Mat6 = Matrix6<Scalar>;
 
   explicit Pid(const ControllerParams<Scalar>& params)
-      : g_(params.pid), T_(params.period), tau_max_(params.tau_max),
+      : g_(params.pid),
+        T_(params.period),
+        tau_max_(params.tau_max),
         cos_theta_min_(params.cos_theta_min) {
     reset();
   }
@@ -50,8 +52,8 @@ class Pid {
     Mat6 Jm;
     J(eta, Jm, cos_theta_min_);
     const Vec6 e_dot = Jm * nu - ref.eta_d_dot;
-    const Vec6 u_eta = -(g_.kp.cwiseProduct(e) + g_.ki.cwiseProduct(integral_) +
-                         g_.kd.cwiseProduct(e_dot));
+    const Vec6 u_eta =
+        -(g_.kp.cwiseProduct(e) + g_.ki.cwiseProduct(integral_) + g_.kd.cwiseProduct(e_dot));
     const Vec6 tau_raw = Jm.transpose() * u_eta;
     const Vec6 next = integral_ + T_ * e;
     if (!tau_raw.allFinite() || !next.allFinite()) {

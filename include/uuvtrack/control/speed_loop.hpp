@@ -36,8 +36,8 @@ class SpeedLoop {
 
   /// p: the dual-loop parameters (speed gains and options); model: the controller's model
   /// (copied); tau_max > 0 [N, N m]; period T > 0 [s].
-  SpeedLoop(const DualLoopIsmcParams<Scalar>& p, const VehicleParams<Scalar>& model,
-            Scalar tau_max, Scalar period)
+  SpeedLoop(const DualLoopIsmcParams<Scalar>& p, const VehicleParams<Scalar>& model, Scalar tau_max,
+            Scalar period)
       : p_(p), model_(model), tau_max_(tau_max), T_(period) {
     const Mat6& M = model_.M();
     m_diag_ = M.diagonal();
@@ -76,8 +76,7 @@ class SpeedLoop {
     Vec6 coupled_acc = nu_dot_star_;
     if (p_.coupling == CouplingAcceleration::kMeasured)
       coupled_acc = initialized_ ? Vec6((nu - nu_prev_) / T_) : Vec6(Vec6::Zero());
-    const Vec6 f = m_diag_.cwiseProduct(nu_dot_star_) + m_off_ * coupled_acc +
-                   model_.bias(eta, nu);
+    const Vec6 f = m_diag_.cwiseProduct(nu_dot_star_) + m_off_ * coupled_acc + model_.bias(eta, nu);
     tau_raw_ = p_.compensate_reaction_torque ? model_.actuationInverse(f) : f;
     for (int j = 0; j < 6; ++j) {
       saturated_[static_cast<std::size_t>(j)] = abs(tau_raw_(j)) >= tau_max_;
@@ -111,9 +110,9 @@ class SpeedLoop {
     return false;
   }
 
-  const Vec6& error() const { return e_; }            ///< e_nu = nu - nu_d [m/s, rad/s]
-  const Vec6& surface() const { return s_; }          ///< S_nu at the latest compute()
-  const Vec6& integral() const { return h_; }         ///< committed h
+  const Vec6& error() const { return e_; }                ///< e_nu = nu - nu_d [m/s, rad/s]
+  const Vec6& surface() const { return s_; }              ///< S_nu at the latest compute()
+  const Vec6& integral() const { return h_; }             ///< committed h
   const Vec6& nuDotStar() const { return nu_dot_star_; }  ///< nu_dot* [m/s^2, rad/s^2]
   const Vec6& tauUnclipped() const { return tau_raw_; }   ///< before clipping [N, N m]
   const Vec6& tau() const { return tau_; }                ///< clipped [N, N m]

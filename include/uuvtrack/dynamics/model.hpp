@@ -14,8 +14,9 @@ namespace uuvtrack {
 
 /// Rigid body with added mass, quadratic + linear damping, restoring moments and the
 /// propeller reaction torque. Fixed size, no heap: M is built and inverted once in the
-/// constructor (through its Cholesky factor; M is constant), so solveM() is one 6x6 product. All members are const, so one Model can be shared by plant and
-/// controller (or two Models built from different parameters for robustness studies).
+/// constructor (through its Cholesky factor; M is constant), so solveM() is one 6x6 product. All
+/// members are const, so one Model can be shared by plant and controller (or two Models built from
+/// different parameters for robustness studies).
 template <class Scalar_>
 class Model {
  public:
@@ -151,9 +152,13 @@ class Model {
   }
 
   /// M^-1 by Cholesky (M is symmetric positive definite for valid parameters), symmetrised
-  /// (the solve leaves the two triangles different in the last bits).
+  /// (the solve leaves the two triangles different in the last bits). Solved one column at a
+  /// time: Eigen's solve with a matrix right-hand side goes through its blocked triangular
+  /// solver, which may allocate a workspace (on the firmware target it pulled in malloc).
   static Mat6 invertMassMatrix(const Mat6& M) {
-    const Mat6 X = Eigen::LLT<Mat6>(M).solve(Mat6::Identity());
+    const Eigen::LLT<Mat6> llt(M);
+    Mat6 X;
+    for (int j = 0; j < 6; ++j) X.col(j) = llt.solve(Vec6::Unit(j));
     return Scalar(0.5) * (X + X.transpose());
   }
 

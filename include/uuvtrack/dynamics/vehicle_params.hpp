@@ -47,7 +47,7 @@ struct VehicleParams {
   /// Factor on the velocity-product Coriolis terms, eq. (6): 2 as printed (Fossen's rigid
   /// body has 1). nu^T C(nu) nu = 0 for any value (docs/equations.md, M-3).
   Scalar coriolis_factor = Scalar(2);
-  ReactionTorque reaction_torque = ReactionTorque::kPaperFactor;  ///< eq. (1)-(2), (6)
+  ReactionTorque reaction_torque = ReactionTorque::kPaperFactor;    ///< eq. (1)-(2), (6)
   SwayRollCoupling sway_roll_coupling = SwayRollCoupling::kFossen;  ///< eq. (6), (47)
 
   /// K_Q / K_T, eq. (2).
@@ -64,12 +64,14 @@ inline ValidationResult validate(const VehicleParams<Scalar>& p) {
     bool positive;  // strictly positive, else non-negative
   };
   const Field fields[] = {
-      {"m0", p.m0, true},       {"g", p.g, true},          {"Ixx", p.Ixx, true},
-      {"Iyy", p.Iyy, true},     {"Izz", p.Izz, true},      {"Ip", p.Ip, false},
-      {"Iq", p.Iq, false},      {"Ir", p.Ir, false},       {"KQ", p.KQ, false},
-      {"KT", p.KT, true},       {"dt1", p.dt1, false},     {"dt2", p.dt2, false},
-      {"d1", p.d1, false},      {"d2", p.d2, false},       {"tau_max", p.tau_max, true},
-      {"coriolis_factor", p.coriolis_factor, false},
+      {"m0", p.m0, true},           {"g", p.g, true},
+      {"Ixx", p.Ixx, true},         {"Iyy", p.Iyy, true},
+      {"Izz", p.Izz, true},         {"Ip", p.Ip, false},
+      {"Iq", p.Iq, false},          {"Ir", p.Ir, false},
+      {"KQ", p.KQ, false},          {"KT", p.KT, true},
+      {"dt1", p.dt1, false},        {"dt2", p.dt2, false},
+      {"d1", p.d1, false},          {"d2", p.d2, false},
+      {"tau_max", p.tau_max, true}, {"coriolis_factor", p.coriolis_factor, false},
   };
   for (const Field& f : fields) {
     if (!isFiniteScalar(f.value)) return ValidationResult::failure(f.name, "must be finite");

@@ -50,16 +50,16 @@ struct StraightLineParams {
 template <class Scalar_>
 struct HelixParams {
   using Scalar = Scalar_;
-  Scalar radius = Scalar(10);                  ///< R [m]
-  Scalar omega = Scalar(0.07853981633974483);  ///< angular rate around the axis [rad/s]
-  Scalar phase = Scalar(0);                    ///< [rad]
-  Scalar x_c = Scalar(0);                      ///< axis position north [m]
-  Scalar y_c = Scalar(0);                      ///< axis position east [m]
-  Scalar z0 = Scalar(1);                       ///< depth at t = 0 [m]
-  Scalar climb_rate = Scalar(0.25);            ///< dz_d/dt (positive = deeper) [m/s]
-  Scalar phi = Scalar(0);                      ///< constant roll [rad]
-  Scalar theta = Scalar(0.30816907111598496);  ///< constant pitch [rad]
-  Scalar psi0 = Scalar(0);                     ///< heading at t = 0 [rad]
+  Scalar radius = Scalar(10);                     ///< R [m]
+  Scalar omega = Scalar(0.07853981633974483);     ///< angular rate around the axis [rad/s]
+  Scalar phase = Scalar(0);                       ///< [rad]
+  Scalar x_c = Scalar(0);                         ///< axis position north [m]
+  Scalar y_c = Scalar(0);                         ///< axis position east [m]
+  Scalar z0 = Scalar(1);                          ///< depth at t = 0 [m]
+  Scalar climb_rate = Scalar(0.25);               ///< dz_d/dt (positive = deeper) [m/s]
+  Scalar phi = Scalar(0);                         ///< constant roll [rad]
+  Scalar theta = Scalar(0.30816907111598496);     ///< constant pitch [rad]
+  Scalar psi0 = Scalar(0);                        ///< heading at t = 0 [rad]
   Scalar psi_rate = Scalar(0.07853981633974483);  ///< heading rate [rad/s]
 
   Reference<Scalar> evaluate(Scalar t) const {
@@ -101,7 +101,7 @@ struct PlanarSineParams {
   Scalar y0 = Scalar(0);                       ///< [m]
   Scalar z0 = Scalar(0);                       ///< [m]
   SineHeading heading = SineHeading::kCosine;
-  Scalar psi_amplitude = Scalar(1);            ///< kCosine only [rad]
+  Scalar psi_amplitude = Scalar(1);  ///< kCosine only [rad]
 
   Reference<Scalar> evaluate(Scalar t) const {
     using std::atan;

@@ -55,7 +55,7 @@ inline Matrix3<Scalar> Rzyx(const EulerTrig<Scalar>& c) {
   const Scalar cphi = c.cphi, sphi = c.sphi, cth = c.cth, sth = c.sth, cpsi = c.cpsi, spsi = c.spsi;
   Matrix3<Scalar> R;
   R << cpsi * cth, -spsi * cphi + cpsi * sth * sphi, spsi * sphi + cpsi * cphi * sth,  //
-      spsi * cth, cpsi * cphi + sphi * sth * spsi, -cpsi * sphi + sth * spsi * cphi,  //
+      spsi * cth, cpsi * cphi + sphi * sth * spsi, -cpsi * sphi + sth * spsi * cphi,   //
       -sth, cth * sphi, cth * cphi;
   return R;
 }
@@ -103,7 +103,7 @@ inline AttitudeStatus Tzyx(Scalar phi, Scalar theta, Matrix3<Scalar>& T,
 template <class Scalar>
 inline Matrix3<Scalar> TzyxInv(const EulerTrig<Scalar>& c) {
   Matrix3<Scalar> Ti;
-  Ti << Scalar(1), Scalar(0), -c.sth,  //
+  Ti << Scalar(1), Scalar(0), -c.sth,     //
       Scalar(0), c.cphi, c.cth * c.sphi,  //
       Scalar(0), -c.sphi, c.cth * c.cphi;
   return Ti;
@@ -115,7 +115,8 @@ template <class Scalar>
 inline Matrix3<Scalar> TzyxInv(Scalar phi, Scalar theta) {
   using std::cos;
   using std::sin;
-  return TzyxInv(EulerTrig<Scalar>{cos(phi), sin(phi), cos(theta), sin(theta), Scalar(1), Scalar(0)});
+  return TzyxInv(
+      EulerTrig<Scalar>{cos(phi), sin(phi), cos(theta), sin(theta), Scalar(1), Scalar(0)});
 }
 
 /// J(eta) = blockdiag(Rzyx, Tzyx), eq. (3)-(4), from the precomputed sines and cosines.

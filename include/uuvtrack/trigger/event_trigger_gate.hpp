@@ -17,9 +17,11 @@ struct EventTriggerStatus {
   std::array<std::uint32_t, N> count;      ///< events (transmissions) so far, first sample included
   std::array<Scalar, N> first_event_time;  ///< [s]
   std::array<Scalar, N> last_event_time;   ///< [s]
-  std::array<Scalar, N> min_interval;      ///< shortest interval between two events [s] (0 if < 2 events)
-  std::array<Scalar, N> max_interval;      ///< longest interval between two events [s] (0 if < 2 events)
-  std::array<bool, N> triggered;           ///< event at the latest update()
+  std::array<Scalar, N>
+      min_interval;  ///< shortest interval between two events [s] (0 if < 2 events)
+  std::array<Scalar, N>
+      max_interval;               ///< longest interval between two events [s] (0 if < 2 events)
+  std::array<bool, N> triggered;  ///< event at the latest update()
 };
 
 /// Per-channel event-trigger gate, eq. (39)-(41) of Ju et al. 2025.

@@ -23,7 +23,7 @@ int check(const char* scalar_name, double tolerance) {
   const uuvtrack::Vector6<S> nu_dot = model.accelerations(eta, nu, tau, tau_d);
 
   const double expected[6] = {0.41031152287203243, -0.02525666872463453, 0.1005,
-                              -0.5051333744926906, -6.1262304574406485, 0.5};
+                              -0.5051333744926906, -6.1262304574406485,  0.5};
   int failures = 0;
   for (int i = 0; i < 6; ++i) {
     const double got = static_cast<double>(nu_dot(i));
