@@ -4,8 +4,6 @@
 ///   M nu_dot + C(nu) nu + D(nu) nu + g(eta) = A(tau) + tau_d.
 #include <cmath>
 
-#include <Eigen/Cholesky>
-
 #include "uuvtrack/core/types.hpp"
 #include "uuvtrack/dynamics/vehicle_params.hpp"
 #include "uuvtrack/kinematics/euler_zyx.hpp"
@@ -14,7 +12,7 @@ namespace uuvtrack {
 
 /// Rigid body with added mass, quadratic + linear damping, restoring moments and the
 /// propeller reaction torque. Fixed size, no heap: M is built and inverted once in the
-/// constructor (through its Cholesky factor; M is constant), so solveM() is one 6x6 product. All
+/// constructor (in closed form; M is constant), so solveM() is one 6x6 product. All
 /// members are const, so one Model can be shared by plant and controller (or two Models built from
 /// different parameters for robustness studies).
 template <class Scalar_>
@@ -35,7 +33,7 @@ class Model {
   /// M[u,q] = M[q,u] = m0 zG and M[v,p] = M[p,v] = -m0 zG (Fossen) or +m0 zG (printed).
   const Mat6& M() const { return M_; }
 
-  /// M^-1, formed once in the constructor from the Cholesky factor of M.
+  /// M^-1, formed once in the constructor in closed form (two 2x2 blocks and a diagonal).
   const Mat6& Minv() const { return Minv_; }
 
   /// Coriolis and centripetal vector C(nu) nu, eq. (6).
@@ -151,15 +149,23 @@ class Model {
     return M;
   }
 
-  /// M^-1 by Cholesky (M is symmetric positive definite for valid parameters), symmetrised
-  /// (the solve leaves the two triangles different in the last bits). Solved one column at a
-  /// time: Eigen's solve with a matrix right-hand side goes through its blocked triangular
-  /// solver, which may allocate a workspace (on the firmware target it pulled in malloc).
+  /// M^-1 in closed form. M (buildMassMatrix) couples only (u, q) and (v, p): two symmetric
+  /// 2x2 blocks plus the diagonal entries of w and r, each block positive definite for valid
+  /// parameters (validate() checks m0 Ixx > (m0 zG)^2 and m0 Iyy > (m0 zG)^2). No
+  /// factorisation code is needed, which keeps the firmware image small.
   static Mat6 invertMassMatrix(const Mat6& M) {
-    const Eigen::LLT<Mat6> llt(M);
-    Mat6 X;
-    for (int j = 0; j < 6; ++j) X.col(j) = llt.solve(Vec6::Unit(j));
-    return Scalar(0.5) * (X + X.transpose());
+    Mat6 X = Mat6::Zero();
+    const int pairs[2][2] = {{0, 4}, {1, 3}};
+    for (const auto& ij : pairs) {
+      const int i = ij[0], j = ij[1];
+      const Scalar det = M(i, i) * M(j, j) - M(i, j) * M(i, j);
+      X(i, i) = M(j, j) / det;
+      X(j, j) = M(i, i) / det;
+      X(i, j) = X(j, i) = -M(i, j) / det;
+    }
+    X(2, 2) = Scalar(1) / M(2, 2);
+    X(5, 5) = Scalar(1) / M(5, 5);
+    return X;
   }
 
   Params p_;
