@@ -27,11 +27,6 @@ PAPER_TRIGGERS = {
     "scenario1": {"u": 296, "v": 351, "w": 370, "p": 204, "q": 362, "r": 807},
     "scenario2": {"u": 276, "v": 313, "w": 354, "p": 70},
 }
-# The error levels the paper says all methods converge to (Sec. 5.2.1, 5.2.2).
-PAPER_ERRORS = {
-    "scenario1": {"position_m": 0.05, "angle_rad": 0.005, "linear_velocity_mps": 0.2, "angular_velocity_radps": 0.02},
-    "scenario2": {"position_m": 0.05, "angle_rad": 0.01, "linear_velocity_mps": 0.2, "angular_velocity_radps": 0.05},
-}
 BEGIN, END = "<!-- results:begin -->", "<!-- results:end -->"
 
 
@@ -76,18 +71,19 @@ def error_table(runs):
     lines = ["| scenario | controller | " + " | ".join(label for _, label in ERRORS) + " |",
              "|---|---|" + "---:|" * len(ERRORS)]
     for sc in scenario_order(runs):
-        if sc in PAPER_ERRORS:
-            p = PAPER_ERRORS[sc]
-            lines.append(f"| {sc} | paper claim (all methods) | " + " | ".join(f"{p[k]:g}" for k, _ in ERRORS) + " |")
         ctrls = runs[sc]
+        # The claims come from the scenario file's `claims:` block, copied into every summary.
+        p = next((s["claims"] for s in ctrls.values() if "claims" in s), None)
+        if p is not None:
+            lines.append(f"| {sc} | paper claim (all methods) | " + " | ".join(f"{p[k]:g}" for k, _ in ERRORS) + " |")
         for c in sorted(ctrls, key=lambda k: ORDER.index(k) if k in ORDER else 9):
             s = ctrls[c]
             cells = []
             for k, _ in ERRORS:
                 e = s["errors"][k]
                 mark = ""
-                if sc in PAPER_ERRORS:
-                    mark = " ok" if e["final_max"] <= PAPER_ERRORS[sc][k] else " **over**"
+                if p is not None:
+                    mark = " ok" if e["final_max"] <= p[k] else " **over**"
                 cells.append(f"{e['final_max']:.4f}{mark} ({e['rms']:.3f})")
             flag = "" if s.get("status", "ok") == "ok" else " (FAILED)"
             lines.append(f"| {sc} | {LABEL.get(c, c)}{flag} | " + " | ".join(cells) + " |")

@@ -35,8 +35,8 @@ from multiprocessing import Pool
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SIM = os.environ.get("UUVSIM", os.path.join(ROOT, "build", "release", "apps", "uuvsim"))
 SCENARIOS = ("scenario1", "scenario2")
-# Sec. 5.2 of the paper, as final_max: position m, angle rad, linear m/s, angular rad/s.
-CLAIMS = {"scenario1": (0.05, 0.005, 0.2, 0.02), "scenario2": (0.05, 0.01, 0.2, 0.05)}
+# The claims (final_max) come from each scenario file's `claims:` block, which uuvsim copies
+# into summary.json (run_one returns them with the errors).
 ERROR_KEYS = ("position_m", "angle_rad", "linear_velocity_mps", "angular_velocity_radps")
 
 # The library's defaultControllerParams(kEdlismc), as a point (keep in step with
@@ -99,7 +99,9 @@ def run_one(job):
         if s.get("status") != "ok":
             return None
         errors = tuple(s["errors"][k]["final_max"] for k in ERROR_KEYS)
-        return {"errors": errors, "triggers": s["triggers"], "total": sum(s["triggers"].values())}
+        claims = tuple(s["claims"][k] for k in ERROR_KEYS)
+        return {"errors": errors, "claims": claims, "triggers": s["triggers"],
+                "total": sum(s["triggers"].values())}
     finally:
         shutil.rmtree(d, ignore_errors=True)
 
@@ -113,7 +115,8 @@ def evaluate(pool, points):
         if any(v is None for v in per.values()):
             out.append((math.inf, math.inf, per))
             continue
-        worst = max(max(e / c for e, c in zip(per[s]["errors"], CLAIMS[s])) for s in SCENARIOS)
+        worst = max(max(e / c for e, c in zip(per[s]["errors"], per[s]["claims"]))
+                    for s in SCENARIOS)
         out.append((worst, max(per[s]["total"] for s in SCENARIOS), per))
     return out
 
@@ -199,6 +202,7 @@ def tradeoff(args):
     rows = ["| xi scale | xi (u v w p q r) [N, N m] | scenario | EDLISMC triggers (of 6000) | "
             "position [m] | angle [rad] | lin. velocity [m/s] | ang. velocity [rad/s] | claims met |",
             "|---|---|---|---|---|---|---|---|---|"]
+    claims_of = {}
     for f, q, (_, _, per) in zip(scales, points, res):
         for s in SCENARIOS:
             r = per[s]
@@ -206,13 +210,14 @@ def tradeoff(args):
             if r is None:
                 rows.append(f"| {f} | {xi} | {s} | failed | | | | | no |")
                 continue
-            ok = all(e <= c for e, c in zip(r["errors"], CLAIMS[s]))
+            ok = all(e <= c for e, c in zip(r["errors"], r["claims"]))
+            claims_of[s] = r["claims"]
             e = r["errors"]
             rows.append(f"| {f}{' (default)' if f == 1.0 else ''} | {xi} | {s} | {r['total']} "
                         f"({100 * r['total'] / 6000:.1f} %) | {e[0]:.4f} | {e[1]:.4f} | "
                         f"{e[2]:.4f} | {e[3]:.4f} | {'yes' if ok else 'no'} |")
-    claims = ("Claims (final_max): scenario 1 " + ", ".join(map(str, CLAIMS["scenario1"])) +
-              "; scenario 2 " + ", ".join(map(str, CLAIMS["scenario2"])) +
+    claims = ("Claims (final_max): scenario 1 " + ", ".join(map(str, claims_of["scenario1"])) +
+              "; scenario 2 " + ", ".join(map(str, claims_of["scenario2"])) +
               " (position m, angle rad, linear m/s, angular rad/s).")
     table = "\n".join(rows) + "\n\n" + claims + "\n"
     print(table)

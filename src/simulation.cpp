@@ -235,6 +235,12 @@ nlohmann::ordered_json summaryJson(const Scenario& sc, const RunResult& run) {
        run.theta_warning_time < 0 ? ordered_json() : ordered_json(run.theta_warning_time)}};
   j["warnings"] = run.warnings;
   j["scenario_file"] = sc.file;
+  if (sc.has_claims) {  // the scenario's `claims:` block, so reports need no copy of it
+    j["claims"] = {{"position_m", sc.claims.position_m},
+                   {"angle_rad", sc.claims.angle_rad},
+                   {"linear_velocity_mps", sc.claims.linear_velocity_mps},
+                   {"angular_velocity_radps", sc.claims.angular_velocity_radps}};
+  }
   return j;
 }
 

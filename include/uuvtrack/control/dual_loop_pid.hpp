@@ -56,9 +56,7 @@ class DualLoopPid {
       rejected_ = true;
       return tau_;
     }
-    std::array<bool, 6> sat_flags{};
-    clipThrust(tau_raw, tau_max_, tau_, sat_flags);
-    saturated_ = sat_flags;
+    clipThrust(tau_raw, tau_max_, tau_, saturated_);
     int_e_ = next_e;
     int_e_nu_ = next_e_nu;
     e_ = e;

@@ -60,9 +60,7 @@ class Pid {
       rejected_ = true;
       return tau_;
     }
-    std::array<bool, 6> sat_flags{};
-    clipThrust(tau_raw, tau_max_, tau_, sat_flags);
-    saturated_ = sat_flags;
+    clipThrust(tau_raw, tau_max_, tau_, saturated_);
     integral_ = next;
     e_ = e;
     nu_d_ = Jinv(eta) * ref.eta_d_dot;

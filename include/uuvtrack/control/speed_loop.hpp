@@ -64,7 +64,6 @@ class SpeedLoop {
   /// Thrust for the measured eta, nu, the virtual velocity nu_d and its derivative
   /// nu_d_dot. Returns the clipped tau [N, N m]; does not advance the integrator.
   const Vec6& compute(const Vec6& eta, const Vec6& nu, const Vec6& nu_d, const Vec6& nu_d_dot) {
-    using std::abs;
     e_ = nu - nu_d;
     const Vec6 h = initialized_ ? h_ : Vec6(-p_.speed.alpha1.cwiseProduct(e_));
     h_used_ = h;
@@ -78,10 +77,7 @@ class SpeedLoop {
       coupled_acc = initialized_ ? Vec6((nu - nu_prev_) / T_) : Vec6(Vec6::Zero());
     const Vec6 f = m_diag_.cwiseProduct(nu_dot_star_) + m_off_ * coupled_acc + model_.bias(eta, nu);
     tau_raw_ = p_.compensate_reaction_torque ? model_.actuationInverse(f) : f;
-    for (int j = 0; j < 6; ++j) {
-      saturated_[static_cast<std::size_t>(j)] = abs(tau_raw_(j)) >= tau_max_;
-      tau_(j) = clampSymmetric(tau_raw_(j), tau_max_);
-    }
+    clipThrust(tau_raw_, tau_max_, tau_, saturated_);
     h_next_ = h + T_ * p_.speed.alpha2.cwiseProduct(e_);
     nu_prev_next_ = nu;
     return tau_;
