@@ -30,6 +30,7 @@ import math
 import os
 import random
 import shutil
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -76,20 +77,35 @@ def v6(t, r):
     return f"[{t:.6g}, {t:.6g}, {t:.6g}, {r:.6g}, {r:.6g}, {r:.6g}]"
 
 
+def policy_text(p):
+    """The trigger's `policy:` and `min_interval` entries of a point (absent: the defaults)."""
+    pol = p.get("policy") or {}
+    items = [f"{k}: {str(v).lower() if isinstance(v, bool) else (f'{v:.6g}' if isinstance(v, float) else v)}"
+             for k, v in sorted(pol.items())]
+    out = f", policy: {{{', '.join(items)}}}" if items else ""
+    if p.get("min_interval"):
+        out += f", min_interval: {p['min_interval']:.6g}"
+    return out
+
+
 def controllers_block(p):
+    """The `controllers:` block of a point: EDLISMC with the point's gains and trigger, and
+    DLISMC with the same gains (time-triggered), so that the Monte-Carlo objective compares
+    the trigger with the same controller sampled every period."""
     xi = ", ".join(f"{x:.6g}" for x in p["xi"])
-    return "\n".join([
-        "controllers:",
-        "  edlismc:",
-        "    preset: default",
+    gains = [
         f"    location: {{alpha1: {v6(p['a1l_t'], p['a1l_r'])}, "
         f"alpha2: {v6(p['a1l_t'] * p['Kl_t'], p['a1l_r'] * p['Kl_r'])}, "
         f"eps: {v6(p['el_t'], p['el_r'])}}}",
         f"    speed: {{alpha1: {v6(p['a1s_t'], p['a1s_r'])}, "
         f"alpha2: {v6(p['a1s_t'] * p['Ks_t'], p['a1s_r'] * p['Ks_r'])}, "
         f"eps: {v6(p['es_t'], p['es_r'])}}}",
-        f"    trigger: {{sigma: {p['sigma']:.6g}, xi: [{xi}]}}",
-    ])
+    ]
+    if p.get("anti_windup"):
+        gains.append(f"    anti_windup: {p['anti_windup']}")
+    return "\n".join(["controllers:", "  edlismc:", "    preset: default"] + gains + [
+        f"    trigger: {{sigma: {p['sigma']:.6g}, xi: [{xi}]{policy_text(p)}}}",
+        "  dlismc:", "    preset: default"] + gains)
 
 
 def scenario_with(scn, p):
@@ -104,6 +120,10 @@ def scenario_with(scn, p):
         if skipping and (line.startswith(" ") or not line.strip()):
             continue
         skipping = False
+        if line.startswith("vehicle_file:"):
+            # The copy lives in a temporary folder: name the vehicle file by its absolute path.
+            rel = line.split(":", 1)[1].split("#")[0].strip()
+            line = "vehicle_file: " + os.path.normpath(os.path.join(ROOT, "scenarios", rel))
         out.append(line)
     return "\n".join(out) + "\n"
 
@@ -214,6 +234,128 @@ def search(args):
         json.dump(best, open(args.out, "w"), indent=1)
 
 
+def run_mc(scn, p, runs, seed):
+    """Monte-Carlo of EDLISMC and DLISMC (the point's gains) on one scenario, the README's
+    perturbation set (uuvsim montecarlo's defaults): success rates, EDLISMC's median
+    trigger total, or None when uuvsim fails."""
+    d = tempfile.mkdtemp(prefix="uuvtune-mc-")
+    try:
+        path = os.path.join(d, scn + ".yaml")
+        with open(path, "w") as f:
+            f.write(scenario_with(scn, p))
+        out = os.path.join(d, "mc.json")
+        r = subprocess.run([SIM, "montecarlo", path, "--runs", str(runs), "--seed", str(seed),
+                            "-c", "edlismc", "-c", "dlismc", "--out", out],
+                           capture_output=True, text=True)
+        if r.returncode != 0 or not os.path.exists(out):
+            sys.stderr.write(r.stderr[-400:])
+            return None
+        recs = read_json(out)["records"]
+        res = {}
+        for kind in ("edlismc", "dlismc"):
+            mine = [x for x in recs if x["controller"] == kind]
+            res[kind] = sum(1 for x in mine if x["success"]) / len(mine)
+        res["median"] = statistics.median(x["triggers"] for x in recs if x["controller"] == "edlismc")
+        return res
+    finally:
+        shutil.rmtree(d, ignore_errors=True)
+
+
+def robust_cost(nominal, mc, args):
+    """The objective of `robust`: the larger of the two scenarios' EDLISMC median updates
+    (fraction of 6000) under Monte-Carlo, plus penalties: EDLISMC's success more than
+    --gap below DLISMC's, DLISMC's success below --floor, a nominal total above
+    --nominal-max, a nominal claim missed at --margin."""
+    worst, total, per = nominal
+    if math.isinf(worst) or any(m is None for m in mc.values()):
+        return math.inf
+    c = max(m["median"] for m in mc.values()) / 6000
+    for m in mc.values():
+        c += 5 * max(0.0, m["dlismc"] - m["edlismc"] - args.gap)
+        c += 2 * max(0.0, args.floor - m["dlismc"])
+    c += 2 * max(0.0, total / 6000 - args.nominal_max)
+    if worst > args.margin:
+        c += 1 + 5 * (worst - args.margin)
+    return c
+
+
+def describe_robust(cst, nominal, mc):
+    worst, total, per = nominal
+    parts = [f"cost {cst:.4f}: nominal worst error/claim {worst:.2f}, max triggers {total} "
+             f"({100 * total / 6000:.1f} %)"]
+    for s in SCENARIOS:
+        m = mc.get(s)
+        if m:
+            parts.append(f"  {s}: nominal {per[s]['total'] if per.get(s) else '-'}; Monte-Carlo "
+                         f"EDLISMC {100 * m['edlismc']:.1f} % (median {m['median']:.0f}, "
+                         f"{100 * m['median'] / 6000:.1f} %), DLISMC {100 * m['dlismc']:.1f} %")
+    return "\n".join(parts)
+
+
+def robust(args):
+    """Gains and trigger parameters against the Monte-Carlo set (issue 14): a random search
+    around the start point, then a local search, each candidate run nominally (both
+    scenarios) and by Monte-Carlo (--mc-runs per scenario, seed --mc-seed)."""
+    rng = random.Random(args.seed)
+    start = json.load(open(args.start)) if args.start else library_defaults()
+    start.setdefault("policy", {"kind": "static", "event_at_limit": True})
+    rates = [k for k in library_defaults() if k not in ("sigma", "xi")]
+
+    def perturb(p, width):
+        q = json.loads(json.dumps(p))
+        for _ in range(rng.randint(1, 4)):
+            k = rng.choice(rates + ["xi_uv", "xi_w", "xi_p", "xi_q", "xi_r", "xi_t", "xi_rot",
+                                    "sigma", "policy"])
+            f = math.exp(rng.gauss(0, width))
+            if k in ("xi_t", "xi_rot"):
+                for i in (range(3) if k == "xi_t" else range(3, 6)):
+                    q["xi"][i] *= f
+            elif k == "xi_uv":
+                q["xi"][0] *= f
+                q["xi"][1] *= f
+            elif k.startswith("xi_"):
+                q["xi"]["wpqr".index(k[3]) + 2] *= f
+            elif k == "sigma":
+                q["sigma"] = min(0.2, max(0.0, q["sigma"] + rng.choice([-0.02, -0.01, 0.01, 0.02])))
+            elif k == "policy":
+                pol = q.setdefault("policy", {})
+                kind = rng.choice(["static", "dynamic", "filtered", "confirmed", "confirmed"])
+                pol["kind"] = kind
+                if kind == "dynamic":
+                    pol["theta"] = math.exp(rng.uniform(math.log(0.5), math.log(8)))
+                    pol["lambda"] = math.exp(rng.uniform(math.log(0.2), math.log(5)))
+                elif kind == "filtered":
+                    pol["filter_time_constant"] = rng.choice([0.02, 0.04, 0.06, 0.1])
+                elif kind == "confirmed":
+                    pol["confirm_samples"] = rng.choice([2, 2, 3])
+            else:
+                q[k] *= f
+        return q
+
+    def evaluate_point(pool, p):
+        nominal = evaluate(pool, [p])[0]
+        mc = {}
+        if not math.isinf(nominal[0]) and nominal[0] <= args.margin * 1.3:
+            mc = {s: run_mc(s, p, args.mc_runs, args.mc_seed) for s in SCENARIOS}
+        return (robust_cost(nominal, mc, args) if mc else math.inf), nominal, mc
+
+    with Pool(2) as pool:
+        best = start
+        bc, bn, bm = evaluate_point(pool, best)
+        print("start:\n" + describe_robust(bc, bn, bm), flush=True)
+        for it in range(args.iterations):
+            q = perturb(best, args.width if it >= args.explore else 2 * args.width)
+            c, n, m = evaluate_point(pool, q)
+            if c < bc:
+                best, bc, bn, bm = q, c, n, m
+                print(f"step {it}:\n" + describe_robust(c, n, m), flush=True)
+                if args.out:
+                    json.dump(best, open(args.out, "w"), indent=1)
+    print(json.dumps(best))
+    if args.out:
+        json.dump(best, open(args.out, "w"), indent=1)
+
+
 def tradeoff(args):
     base = json.load(open(args.point)) if args.point else library_defaults()
     scales = [0.25, 0.5, 0.75, 1.0, 1.5, 2.0, 3.0]
@@ -271,6 +413,19 @@ def main():
     a = sub.add_parser("tradeoff")
     a.add_argument("point", nargs="?")
     a.add_argument("--doc")
+    a = sub.add_parser("robust")
+    a.add_argument("--seed", type=int, default=1)
+    a.add_argument("--iterations", type=int, default=100)
+    a.add_argument("--explore", type=int, default=20, help="first steps with twice the width")
+    a.add_argument("--width", type=float, default=0.2, help="log-normal step of a rate or xi")
+    a.add_argument("--mc-runs", type=int, default=100)
+    a.add_argument("--mc-seed", type=int, default=1)
+    a.add_argument("--gap", type=float, default=0.02, help="allowed success gap to DLISMC")
+    a.add_argument("--floor", type=float, default=0.88, help="DLISMC success wanted at least")
+    a.add_argument("--nominal-max", type=float, default=0.095, help="nominal updates (fraction)")
+    a.add_argument("--margin", type=float, default=0.8)
+    a.add_argument("--start")
+    a.add_argument("--out")
     sub.add_parser("defaults")
     args = ap.parse_args()
     global SOLVER
@@ -285,6 +440,8 @@ def main():
             print(describe(*evaluate(pool, [p])[0]))
     elif args.cmd == "search":
         search(args)
+    elif args.cmd == "robust":
+        robust(args)
     else:
         tradeoff(args)
 

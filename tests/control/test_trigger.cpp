@@ -273,8 +273,8 @@ TEMPLATE_TEST_CASE("policies: dynamic variable stays >= 0 and is spent by an exc
 TEMPLATE_TEST_CASE("policies: at most one event per sample, minimum dwell kept by every rule",
                    "[trigger]", float, double) {
   using S = TestType;
-  for (const TriggerPolicy kind :
-       {TriggerPolicy::kStatic, TriggerPolicy::kDynamic, TriggerPolicy::kFiltered}) {
+  for (const TriggerPolicy kind : {TriggerPolicy::kStatic, TriggerPolicy::kDynamic,
+                                   TriggerPolicy::kFiltered, TriggerPolicy::kConfirmed}) {
     // Zero thresholds: every rule wants an event at every sample that moves the command.
     EventTriggerGate<S, 2> free_gate(constant<S, 2>(0.0), constant<S, 2>(0.0), S(0),
                                      policyOf<S>(kind, 1.0, 1.0, 0.05));
@@ -293,7 +293,10 @@ TEMPLATE_TEST_CASE("policies: at most one event per sample, minimum dwell kept b
       CHECK(double(free_gate.status().min_interval[i]) >= 0.1 - 1e-5);
       CHECK(double(dwell.status().min_interval[i]) >= 0.4 - 1e-5);  // 0.35 s -> every 4th
       CHECK(dwell.status().count[i] <= static_cast<unsigned>(samples / 4 + 1));
-      CHECK(dwell.status().count[i] >= static_cast<unsigned>(samples / 4 - 1));
+      // The rules that fire whenever the dwell lets them reach the bound; confirmed needs
+      // two samples in a row with one sign, which this sequence does not always give.
+      if (kind != TriggerPolicy::kConfirmed)
+        CHECK(dwell.status().count[i] >= static_cast<unsigned>(samples / 4 - 1));
     }
   }
 }
@@ -313,4 +316,128 @@ TEMPLATE_TEST_CASE("policies: filtered with time constant 0 is the static rule",
     REQUIRE(fixed.status().triggered[0] == filtered.status().triggered[0]);
     REQUIRE(fixed.held()(0) == filtered.held()(0));
   }
+}
+
+TEMPLATE_TEST_CASE("policies: event_at_limit sends the saturated candidate the threshold holds",
+                   "[trigger]", float, double) {
+  using S = TestType;
+  using V1 = Eigen::Matrix<S, 1, 1>;
+  uuvtrack::TriggerPolicyParams<S> policy;
+  policy.event_at_limit = true;
+  // sigma = 0.06, xi = 4, limit 200: held 190, candidate 200 is 10 away, inside the
+  // threshold 0.06 * 200 + 4 = 16, so only the limit rule fires.
+  EventTriggerGate<S, 1> with(constant<S, 1>(0.06), constant<S, 1>(4.0), S(0), policy, S(200));
+  EventTriggerGate<S, 1> without(constant<S, 1>(0.06), constant<S, 1>(4.0), S(0),
+                                 uuvtrack::TriggerPolicyParams<S>(), S(200));
+  CHECK(with.limit() == S(200));
+  CHECK(without.limit() == S(0));  // the flag is off: no limit events
+  for (auto* g : {&with, &without}) g->update(S(0), V1(S(190)));
+  CHECK(with.update(S(0.1), V1(S(200)))(0) == S(200));
+  CHECK(with.status().triggered[0]);
+  CHECK(without.update(S(0.1), V1(S(200)))(0) == S(190));
+  CHECK_FALSE(without.status().triggered[0]);
+  // Held at the limit: no further event while the candidate stays there.
+  CHECK(with.update(S(0.2), V1(S(200)))(0) == S(200));
+  CHECK_FALSE(with.status().triggered[0]);
+  // Just inside the limit the ordinary rule decides again (|200 - 199.9| < 16: hold).
+  CHECK(with.update(S(0.3), V1(S(199.9)))(0) == S(200));
+  CHECK_FALSE(with.status().triggered[0]);
+  // The negative limit, and the minimum dwell still applies to limit events.
+  uuvtrack::TriggerPolicyParams<S> dwell = policy;
+  EventTriggerGate<S, 1> spaced(constant<S, 1>(0.06), constant<S, 1>(4.0), S(0.25), dwell, S(200));
+  spaced.update(S(0), V1(S(-190)));
+  CHECK(spaced.update(S(0.1), V1(S(-200)))(0) == S(-190));  // 0.1 s < 0.25 s: held
+  CHECK(spaced.update(S(0.3), V1(S(-200)))(0) == S(-200));
+  CHECK(spaced.status().count[0] == 2u);
+}
+
+TEMPLATE_TEST_CASE("policies: event_at_limit with the dynamic and filtered rules", "[trigger]",
+                   float, double) {
+  using S = TestType;
+  using V1 = Eigen::Matrix<S, 1, 1>;
+  for (auto kind : {uuvtrack::TriggerPolicy::kDynamic, uuvtrack::TriggerPolicy::kFiltered}) {
+    uuvtrack::TriggerPolicyParams<S> policy;
+    policy.kind = kind;
+    policy.event_at_limit = true;
+    policy.filter_time_constant = S(1);
+    EventTriggerGate<S, 1> gate(constant<S, 1>(0.06), constant<S, 1>(4.0), S(0), policy, S(50));
+    gate.update(S(0), V1(S(45)));
+    // The filtered value moves only a little towards 50; the limit event sends 50 itself.
+    CHECK(gate.update(S(0.1), V1(S(50)))(0) == S(50));
+    CHECK(gate.status().triggered[0]);
+    CHECK(gate.status().count[0] == 2u);
+  }
+}
+
+TEMPLATE_TEST_CASE("policies: confirmed fires at the n-th sample in a row with one sign",
+                   "[trigger]", float, double) {
+  using S = TestType;
+  using V1 = Eigen::Matrix<S, 1, 1>;
+  auto confirmed = [](double n) {
+    TriggerPolicyParams<S> p = policyOf<S>(TriggerPolicy::kConfirmed);
+    p.confirm_samples = S(n);
+    return p;
+  };
+  // xi = 2, sigma = 0, held 50.
+  EventTriggerGate<S, 1> gate(constant<S, 1>(0.0), constant<S, 1>(2.0), S(0), confirmed(2));
+  gate.update(S(0), V1(S(50)));
+  // One sample beyond the threshold: no event; the next one inside restarts the count.
+  gate.update(S(0.1), V1(S(53)));
+  CHECK_FALSE(gate.status().triggered[0]);
+  gate.update(S(0.2), V1(S(51)));
+  CHECK_FALSE(gate.status().triggered[0]);
+  // Beyond it on both sides in turn (noise): never confirmed.
+  gate.update(S(0.3), V1(S(53)));
+  gate.update(S(0.4), V1(S(47)));
+  gate.update(S(0.5), V1(S(53)));
+  CHECK_FALSE(gate.status().triggered[0]);
+  CHECK(gate.held()(0) == S(50));
+  // The second sample in a row on the same side: an event that sends the latest value.
+  CHECK(gate.update(S(0.6), V1(S(54)))(0) == S(54));
+  CHECK(gate.status().triggered[0]);
+  CHECK(gate.status().count[0] == 2u);
+  // After an event the count starts again from zero.
+  gate.update(S(0.7), V1(S(60)));
+  CHECK_FALSE(gate.status().triggered[0]);
+  CHECK(gate.update(S(0.8), V1(S(60)))(0) == S(60));
+  // A fraction rounds up: 2.5 needs three samples.
+  EventTriggerGate<S, 1> three(constant<S, 1>(0.0), constant<S, 1>(2.0), S(0), confirmed(2.5));
+  three.update(S(0), V1(S(0)));
+  three.update(S(0.1), V1(S(-5)));
+  three.update(S(0.2), V1(S(-5)));
+  CHECK(three.status().count[0] == 1u);
+  three.update(S(0.3), V1(S(-5)));
+  CHECK(three.status().count[0] == 2u);
+  CHECK(three.held()(0) == S(-5));
+}
+
+TEMPLATE_TEST_CASE("policies: confirmed with one sample is the static rule; it rejects noise",
+                   "[trigger]", float, double) {
+  using S = TestType;
+  const auto xi = constant<S, 1>(0.5), sigma = constant<S, 1>(0.05);
+  TriggerPolicyParams<S> one = policyOf<S>(TriggerPolicy::kConfirmed);
+  one.confirm_samples = S(1);
+  EventTriggerGate<S, 1> fixed(sigma, xi);
+  EventTriggerGate<S, 1> confirmed(sigma, xi, S(0), one);
+  Eigen::Matrix<S, 1, 1> tau;
+  for (int k = 0; k < 200; ++k) {
+    tau << S(5.0 * std::sin(0.3 * k));
+    fixed.update(S(k) * S(0.1), tau);
+    confirmed.update(S(k) * S(0.1), tau);
+    REQUIRE(fixed.status().triggered[0] == confirmed.status().triggered[0]);
+    REQUIRE(fixed.held()(0) == confirmed.held()(0));
+  }
+  // The +-1.5 alternating noise of the other policy tests with xi = 2: static fires at
+  // nearly every sample, confirmed only at the step (and once more as the noise settles).
+  EventTriggerGate<S, 1> noisy(constant<S, 1>(0.0), constant<S, 1>(2.0), S(0),
+                               policyOf<S>(TriggerPolicy::kConfirmed));
+  int step = 0;
+  const int n = eventsOn(noisy, 1.5, &step);
+  CHECK(n >= 2);
+  CHECK(n <= 3);
+  // Confirmed at the first or second sample after the step to 80 (the first when the
+  // sample before it already lay beyond the threshold on the same side).
+  CHECK(step >= 60);
+  CHECK(step <= 61);
+  CHECK(std::abs(double(noisy.held()(0)) - 80.0) <= 1.5);
 }

@@ -47,7 +47,8 @@ class GatedController {
         gate_(event_triggered ? params.trigger.sigma : Vec6(Vec6::Zero()),
               event_triggered ? params.trigger.xi : Vec6(Vec6::Zero()),
               event_triggered ? params.trigger.min_interval : Scalar(0),
-              event_triggered ? params.trigger.policy : TriggerPolicyParams<Scalar>()) {}
+              event_triggered ? params.trigger.policy : TriggerPolicyParams<Scalar>(),
+              params.tau_max) {}
 
   /// The next update() is a first sample (every channel transmits); counters to zero.
   void reset() {

@@ -37,8 +37,17 @@ struct EventTriggerStatus {
 ///     the decision eta_i <- max(0, (eta_i + dt g_i) / (1 + lambda dt)) (implicit Euler);
 ///   - kFiltered: the static rule on v_i = the low-pass filtered tau_i
 ///     (v <- v + dt / (T_f + dt) (tau - v)); an event sends v_i;
+///   - kConfirmed: v_i = tau_i(t), event when g_i <= 0 held at confirm_samples samples in a
+///     row with one sign of v_i - held_i (a sample where it fails, or flips sign, restarts
+///     the count);
 ///
-/// and in every policy an event needs t - t_k >= min_interval (a minimum dwell); otherwise
+/// With policy.event_at_limit and a limit L > 0 given to the constructor, a channel whose
+/// candidate is at the limit (|tau_i(t)| >= L, the law's saturated output) and whose held
+/// value differs from it has an event that sends tau_i(t), whatever the rule says: the
+/// relative term would otherwise hold the actuator up to sigma L short of the thrust the
+/// law asks for while the law is saturated (docs/equations.md T-5).
+///
+/// In every policy an event needs t - t_k >= min_interval (a minimum dwell); otherwise
 /// the channel keeps its held value (zero-order hold). The first update() after
 /// construction or reset() transmits every channel (sending tau). sigma = xi = 0 with the
 /// static rule gives a time-triggered gate (every sample transmits, since |d| >= 0 always
@@ -61,10 +70,16 @@ class EventTriggerGate {
   using Status = EventTriggerStatus<Scalar, N>;
 
   /// sigma_i in [0, 1) [-], xi_i >= 0 [units of tau], min_interval >= 0 [s], the policy as
-  /// validated by validate(ControllerParams) (assumed valid).
+  /// validated by validate(ControllerParams) (assumed valid), limit > 0 the actuator limit
+  /// of policy.event_at_limit [units of tau] (0: no limit events).
   EventTriggerGate(const VecN& sigma, const VecN& xi, Scalar min_interval = Scalar(0),
-                   const TriggerPolicyParams<Scalar>& policy = TriggerPolicyParams<Scalar>())
-      : sigma_(sigma), xi_(xi), min_interval_(min_interval), policy_(policy) {
+                   const TriggerPolicyParams<Scalar>& policy = TriggerPolicyParams<Scalar>(),
+                   Scalar limit = Scalar(0))
+      : sigma_(sigma),
+        xi_(xi),
+        min_interval_(min_interval),
+        policy_(policy),
+        limit_(policy.event_at_limit ? limit : Scalar(0)) {
     reset();
   }
 
@@ -73,6 +88,7 @@ class EventTriggerGate {
     held_.setZero();
     dynamic_.setZero();
     filtered_.setZero();
+    streak_.setZero();
     first_ = true;
     t_prev_ = Scalar(0);
     status_.count.fill(0u);
@@ -111,10 +127,20 @@ class EventTriggerGate {
         const bool spaced = since + slack >= min_interval_;
         const Scalar threshold = sigma_(i) * abs(value) + xi_(i);
         const Scalar error = abs(held_(i) - value);
-        const bool rule = policy_.kind == TriggerPolicy::kDynamic
-                              ? dynamic_(i) + policy_.theta * (threshold - error) <= Scalar(0)
-                              : error >= threshold;
-        fire = spaced && rule;
+        bool rule = policy_.kind == TriggerPolicy::kDynamic
+                        ? dynamic_(i) + policy_.theta * (threshold - error) <= Scalar(0)
+                        : error >= threshold;
+        if (policy_.kind == TriggerPolicy::kConfirmed) {
+          // Count the samples in a row at which the static rule holds with one sign.
+          const Scalar sign = value >= held_(i) ? Scalar(1) : Scalar(-1);
+          streak_(i) =
+              !rule ? Scalar(0) : (streak_(i) * sign > Scalar(0) ? streak_(i) + sign : sign);
+          rule = abs(streak_(i)) >= policy_.confirm_samples;
+        }
+        // The saturation edge: the law asks for the limit and the actuator does not hold it.
+        const bool at_limit = limit_ > Scalar(0) && abs(tau(i)) >= limit_ && held_(i) != tau(i);
+        if (spaced && at_limit) value = tau(i);
+        fire = spaced && (rule || at_limit);
       }
       if (fire) {
         if (status_.count[k] == 0u) {
@@ -129,6 +155,7 @@ class EventTriggerGate {
         ++status_.count[k];
         status_.triggered[k] = true;
         held_(i) = value;
+        streak_(i) = Scalar(0);
       }
       if (policy_.kind == TriggerPolicy::kDynamic && dt > Scalar(0)) {
         // d eta/dt = -lambda eta + g over the period, implicit Euler (stable for any dt, the
@@ -149,6 +176,8 @@ class EventTriggerGate {
   const VecN& sigma() const { return sigma_; }
   const VecN& xi() const { return xi_; }
   Scalar minInterval() const { return min_interval_; }
+  /// The limit of the saturation-edge events (0: none).
+  Scalar limit() const { return limit_; }
   const TriggerPolicyParams<Scalar>& policy() const { return policy_; }
   /// The dynamic policy's internal variables eta_i (zero for the other policies).
   const VecN& dynamicVariable() const { return dynamic_; }
@@ -158,9 +187,11 @@ class EventTriggerGate {
   VecN xi_;
   Scalar min_interval_;
   TriggerPolicyParams<Scalar> policy_;
+  Scalar limit_;
   VecN held_;
   VecN dynamic_;   ///< eta_i of the dynamic policy [units of tau]
   VecN filtered_;  ///< low-passed candidate of the filtered policy [units of tau]
+  VecN streak_;    ///< confirmed: +-(samples in a row the rule held, with its sign)
   bool first_ = true;
   Scalar t_prev_ = Scalar(0);
   Status status_;

@@ -21,14 +21,21 @@ enum class TriggerPolicy : unsigned char {
   /// filter_time_constant); what is sent is the filtered value. Noise on the measurements
   /// moves the candidate sample by sample; the filter keeps it from firing the gate.
   kFiltered = 2,
+  /// The static rule, confirmed: an event when g_i <= 0 held, with the same sign of
+  /// tau_i - held_i, at confirm_samples consecutive samples; it sends the latest tau_i.
+  /// White noise crosses the threshold at single samples and with random sign; a real
+  /// change of the command stays across it.
+  kConfirmed = 3,
 };
 
-inline constexpr EnumTable<TriggerPolicy, 3> kTriggerPolicyNames = {{
+inline constexpr EnumTable<TriggerPolicy, 4> kTriggerPolicyNames = {{
     {TriggerPolicy::kStatic, "static", paramDoc("the paper's rule, eq. (39)-(41)")},
     {TriggerPolicy::kDynamic, "dynamic",
      paramDoc("Girard's dynamic rule: a filtered margin lets short excursions pass")},
     {TriggerPolicy::kFiltered, "filtered",
      paramDoc("the static rule on a low-pass filtered command (sent filtered)")},
+    {TriggerPolicy::kConfirmed, "confirmed",
+     paramDoc("the static rule held with one sign at confirm_samples samples in a row")},
 }};
 
 /// Parameters of the policy, the same for every channel of a gate.
@@ -39,6 +46,10 @@ struct TriggerPolicyParams {
   Scalar theta = Scalar(1);   ///< dynamic: weight of the static margin [-], > 0
   Scalar lambda = Scalar(1);  ///< dynamic: decay rate of the internal variable [1/s], > 0
   Scalar filter_time_constant = Scalar(0.3);  ///< filtered: low-pass time constant [s]
+  /// Every policy: an event also when the candidate sits at the actuator limit and the held
+  /// value is not that candidate (docs/equations.md T-5; not in the paper).
+  bool event_at_limit = false;
+  Scalar confirm_samples = Scalar(2);  ///< confirmed: samples in a row [-], >= 1
 
   template <class Self, class V>
   static void describe(Self& p, V& v) {
@@ -51,6 +62,15 @@ struct TriggerPolicyParams {
     v.number("filter_time_constant", p.filter_time_constant,
              nonNegative("s", "filtered: time constant of the command's low-pass (0: static)",
                          Scalar(1e3)));
+    v.number("confirm_samples", p.confirm_samples,
+             NumberSpec<Scalar>{paramDoc("-"),
+                                paramDoc("confirmed: consecutive samples at which the static "
+                                         "rule must hold with one sign (a fraction rounds up; "
+                                         "1: static)"),
+                                Scalar(1), Scalar(100), true, false, true, false, true});
+    v.flag("event_at_limit", p.event_at_limit,
+           "also an event when the candidate reaches the thrust limit and the held value is not "
+           "there (the relative threshold would hold up to sigma tau_max short of it)");
   }
 };
 
