@@ -48,6 +48,10 @@ using ThrusterIsmc =
     DualLoopIsmc<Scalar, GeneralModel<Scalar>,
                  AllocatedActuation<Scalar, N, V == ThrusterVariant::kPerThrusterScale>>;
 
+/// Tag of ThrusterController's constructor that builds the law in place.
+struct InPlaceLaw {};
+inline constexpr InPlaceLaw kInPlaceLaw{};
+
 /// Law: any controller with the ControllerBase interface (DualLoopIsmc, ThrusterIsmc, Pid,
 /// DualLoopPid); it runs time-triggered (its own tau_sent is its tau_computed), the gate
 /// here decides what is sent. With event_triggered false every thruster receives its
@@ -68,7 +72,17 @@ class ThrusterController {
   template <int K>
   ThrusterController(const Law& law, const ControllerParams<Scalar>& params,
                      const ThrusterSetup<Scalar, N, K>& setup, bool event_triggered)
-      : law_(law),
+      : ThrusterController(kInPlaceLaw, params, setup, event_triggered, law) {}
+
+  /// The same with the law constructed in place from law_args (the arguments of one of
+  /// Law's constructors), so that no copy of it is made: firmware that builds the
+  /// controller once does not link the law's copy constructor (about 2 KB of text for a
+  /// ThrusterIsmc on a Cortex-M4).
+  template <int K, class... LawArgs>
+  ThrusterController(InPlaceLaw /*tag*/, const ControllerParams<Scalar>& params,
+                     const ThrusterSetup<Scalar, N, K>& setup, bool event_triggered,
+                     const LawArgs&... law_args)
+      : law_(law_args...),
         alloc_(setup.allocator()),
         method_(kFixed ? SaturationMethod::kScale : setup.allocation),
         mode_(kFixed ? ThrusterTrigger::kPerThruster : setup.trigger),
