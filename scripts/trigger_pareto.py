@@ -30,20 +30,32 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SIM = os.environ.get("UUVSIM", os.path.join(ROOT, "build", "release", "apps", "uuvsim"))
 SCENARIOS = ("scenario1", "scenario2")
 
-# (label, policy section, scale of the default xi). The static row at x1 is the default.
+# (label, policy section, scale of the default xi), around the library's default gains and
+# thresholds. Every point names the whole rule, so that the default's own policy does not
+# leak into the others; `limit` is policy.event_at_limit (docs/equations.md T-5).
+def _policy(kind, limit=True, **extra):
+    return dict({"kind": kind, "event_at_limit": limit}, **extra)
+
+
 SWEEP = (
-    [("static", {"kind": "static"}, s) for s in (0.5, 1.0, 1.5, 2.0, 3.0)]
-    + [("dynamic", {"kind": "dynamic", "theta": t, "lambda": 0.5}, 1.0) for t in (0.25, 0.5, 1.0, 2.0)]
-    + [("filtered", {"kind": "filtered", "filter_time_constant": tc}, 1.0) for tc in (0.1, 0.2, 0.4, 0.8)]
+    [("static (paper)", _policy("static", False), 1.0)]
+    + [("static", _policy("static"), s) for s in (0.5, 1.0, 1.5, 2.0)]
+    + [("dynamic", _policy("dynamic", theta=t, **{"lambda": 0.5}), 1.0) for t in (0.5, 1.0, 2.0)]
+    + [("filtered", _policy("filtered", filter_time_constant=tc), 1.0) for tc in (0.05, 0.1, 0.2)]
+    + [("confirmed", _policy("confirmed", confirm_samples=n), s)
+       for n, s in ((2, 0.75), (2, 1.0), (2, 1.5), (3, 1.0))]
 )
 
 
 def point_name(policy, scale):
+    limit = "" if policy.get("event_at_limit") else ", no limit events"
     if policy["kind"] == "dynamic":
-        return f"dynamic theta={policy['theta']:g}"
+        return f"dynamic theta={policy['theta']:g}{limit}"
     if policy["kind"] == "filtered":
-        return f"filtered T_f={policy['filter_time_constant']:g} s"
-    return f"static xi x{scale:g}"
+        return f"filtered T_f={policy['filter_time_constant']:g} s{limit}"
+    if policy["kind"] == "confirmed":
+        return f"confirmed n={policy['confirm_samples']:g} xi x{scale:g}{limit}"
+    return f"static xi x{scale:g}{limit}"
 
 
 def variant(scenario, policy, scale):
@@ -89,7 +101,8 @@ def table(results):
                 ("" if r["nominal"]["claims_met"] else " **misses**")
             cells.append(f"{100 * r['success_rate']:.1f} % | {r['median_updates']:.0f} "
                          f"({100 * r['median_updates'] / 6000:.1f} %) | {nom}")
-        lines.append(f"| {p['name']} | " + " | ".join(cells) + " |")
+        name = p["name"] + (" **(default)**" if p.get("is_default") else "")
+        lines.append(f"| {name} | " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
 
 
@@ -104,10 +117,12 @@ def plot(results, png):
             return
         raise
     fig, axes = plt.subplots(1, 2, figsize=(10, 4), sharey=True)
-    markers = {"static": "o-", "dynamic": "s-", "filtered": "^-"}
+    markers = {"static": "o-", "dynamic": "s-", "filtered": "^-", "confirmed": "D-",
+               "static (paper)": "kx"}
     for ax, s in zip(axes, SCENARIOS):
         for kind in markers:
-            pts = [p for p in results["points"] if p["kind"] == kind]
+            pts = sorted((p for p in results["points"] if p["kind"] == kind),
+                         key=lambda p: p[s]["median_updates"])
             ax.plot([100 * p[s]["median_updates"] / 6000 for p in pts], [100 * p[s]["success_rate"] for p in pts],
                     markers[kind], label=kind)
         ax.axhline(100 * results["dlismc"][s], color="k", ls="--", lw=1, label="DLISMC (100 % updates)")
@@ -142,8 +157,10 @@ def main():
         for s in SCENARIOS:
             path = os.path.join(ROOT, "scenarios", s + ".yaml")
             results["dlismc"][s] = montecarlo(path, "dlismc", args.runs, args.extra, work)["success_rate"]
+        default = variant(SCENARIOS[0], {}, 1.0)["controllers"]["edlismc"]["trigger"]["policy"]
         for kind, policy, scale in SWEEP:
-            point = {"name": point_name(policy, scale), "kind": kind, "policy": policy, "xi_scale": scale}
+            point = {"name": point_name(policy, scale), "kind": kind, "policy": policy, "xi_scale": scale,
+                     "is_default": scale == 1.0 and all(default.get(k) == v for k, v in policy.items())}
             for s in SCENARIOS:
                 d = tempfile.mkdtemp(dir=work)
                 doc = variant(s, policy, scale)

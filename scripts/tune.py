@@ -273,7 +273,7 @@ def robust_cost(nominal, mc, args):
     for m in mc.values():
         c += 5 * max(0.0, m["dlismc"] - m["edlismc"] - args.gap)
         c += 2 * max(0.0, args.floor - m["dlismc"])
-    c += 2 * max(0.0, total / 6000 - args.nominal_max)
+    c += args.nominal_weight * max(0.0, total / 6000 - args.nominal_max)
     if worst > args.margin:
         c += 1 + 5 * (worst - args.margin)
     return c
@@ -346,6 +346,7 @@ def robust(args):
         for it in range(args.iterations):
             q = perturb(best, args.width if it >= args.explore else 2 * args.width)
             c, n, m = evaluate_point(pool, q)
+            print(f"iteration {it}: cost {c:.4f} (best {bc:.4f})", file=sys.stderr, flush=True)
             if c < bc:
                 best, bc, bn, bm = q, c, n, m
                 print(f"step {it}:\n" + describe_robust(c, n, m), flush=True)
@@ -423,6 +424,8 @@ def main():
     a.add_argument("--gap", type=float, default=0.02, help="allowed success gap to DLISMC")
     a.add_argument("--floor", type=float, default=0.88, help="DLISMC success wanted at least")
     a.add_argument("--nominal-max", type=float, default=0.095, help="nominal updates (fraction)")
+    a.add_argument("--nominal-weight", type=float, default=2.0,
+                   help="cost per unit fraction of nominal updates above --nominal-max")
     a.add_argument("--margin", type=float, default=0.8)
     a.add_argument("--start")
     a.add_argument("--out")

@@ -20,19 +20,26 @@ inline Vector6<Scalar> vec6(double translational, double rotational) {
 }  // namespace detail
 
 /// The default parameter set, tuned for the 0.1 s sampled loop (docs/tuning.md gives the
-/// reasoning, the search and the trade-off table). Every section is filled; `kind` selects
-/// which one runs. With it EDLISMC meets every error claim of Sec. 5.2 in both paper
-/// scenarios with at least 20 % margin while sending under 20 % of the time-triggered updates.
+/// reasoning, the searches and the trade-off table). Every section is filled; `kind` selects
+/// which one runs. The ISMC gains and the trigger come from `scripts/tune.py robust`: a
+/// search against the Monte-Carlo set of the README (plant +-20 %, disturbance x0.5 to x2,
+/// noise, initial offsets) that compares EDLISMC with DLISMC on the same gains. With it
+/// EDLISMC meets every error claim of Sec. 5.2 in both paper scenarios (worst final_max /
+/// claim 0.57), and in 1000 Monte-Carlo runs (seed 1) succeeds within 3 points of DLISMC
+/// while sending a median 15 % of the time-triggered updates.
 ///
 /// Location loop (rates alpha2/alpha1 and eps in 1/s; 1/alpha1 = boundary layer width):
-/// translation K = 0.24, eps = 1.5, layer 0.53 m; rotation K = 1.7, eps = 2.3, layer 0.077 rad.
-/// Speed loop: translation K = 0.86 1/s, eps = 2.7 1/s, alpha1 = 2.6 (well below the
-/// zero-order-hold limit of about 20 1/s); rotation K = 44 1/s, eps = 2.1 1/s, alpha1 = 16:
-/// the rotational time constant I/d2 = 0.02 s is shorter than the period, so the sampled
-/// rate loop needs K + eps near d2/I = 50 1/s to move the rate most of the way in one sample
-/// (a continuous-time gain of 5 1/s left a +-200 N m yaw limit cycle in scenario 2).
-/// Trigger: sigma = 0.06; xi per channel, 4.2 / 4.2 / 2.1 N and 0.73 / 1.06 / 0.69 N m
-/// (Table 2's xi = 10 on the moments would allow 0.05 rad/s of rate error, docs/equations.md E-3).
+/// translation K = 0.17, eps = 1.25, layer 0.52 m; rotation K = 2.41, eps = 2.08, layer
+/// 0.11 rad. Speed loop: translation K = 0.965 1/s, eps = 2.06 1/s, alpha1 = 2.76 (well below
+/// the zero-order-hold limit of about 20 1/s); rotation K = 42.5 1/s, eps = 0.947 1/s,
+/// alpha1 = 8.04: the rotational time constant I/d2 = 0.02 s is shorter than the period, so
+/// the sampled rate loop needs K + eps near d2/I = 50 1/s to move the rate most of the way
+/// in one sample (a continuous-time gain of 5 1/s left a +-200 N m yaw limit cycle in
+/// scenario 2).
+/// Trigger: the `confirmed` rule with 2 samples and events at the thrust limit
+/// (docs/equations.md T-3a, T-5); sigma = 0.02; xi per channel, 7.33 / 7.33 / 4.68 N and
+/// 0.601 / 1.0 / 0.571 N m (Table 2's xi = 10 on the moments would allow 0.05 rad/s of rate
+/// error, docs/equations.md E-3).
 /// PID and DLPID: found by scripts/tune_baselines.py to meet the nominal claims of both
 /// paper scenarios (the paper gives no gains, docs/equations.md E-5).
 template <class Scalar>
@@ -42,15 +49,19 @@ inline ControllerParams<Scalar> defaultControllerParams(ControllerKind kind) {
   p.kind = kind;
   p.period = Scalar(0.1);
   p.tau_max = Scalar(200);
-  p.ismc.location.alpha1 = vec6<Scalar>(1.9, 13.0);
-  p.ismc.location.alpha2 = vec6<Scalar>(0.456, 22.1);
-  p.ismc.location.eps = vec6<Scalar>(1.5, 2.3);
-  p.ismc.speed.alpha1 = vec6<Scalar>(2.6, 16.0);
-  p.ismc.speed.alpha2 = vec6<Scalar>(2.236, 704.0);
-  p.ismc.speed.eps = vec6<Scalar>(2.7, 2.1);
-  p.trigger.sigma = vec6<Scalar>(0.06, 0.06);
-  p.trigger.xi = vec6<Scalar>(4.2, 4.2, 2.1, 0.73, 1.06, 0.69);
+  // alpha2 = alpha1 K, the products as tune.py writes them (6 significant figures).
+  p.ismc.location.alpha1 = vec6<Scalar>(1.91, 8.77);
+  p.ismc.location.alpha2 = vec6<Scalar>(0.3247, 21.1357);
+  p.ismc.location.eps = vec6<Scalar>(1.25, 2.08);
+  p.ismc.speed.alpha1 = vec6<Scalar>(2.76, 8.04);
+  p.ismc.speed.alpha2 = vec6<Scalar>(2.6634, 341.7);
+  p.ismc.speed.eps = vec6<Scalar>(2.06, 0.947);
+  p.trigger.sigma = vec6<Scalar>(0.02, 0.02);
+  p.trigger.xi = vec6<Scalar>(7.33, 7.33, 4.68, 0.601, 1.0, 0.571);
   p.trigger.min_interval = Scalar(0);
+  p.trigger.policy.kind = TriggerPolicy::kConfirmed;
+  p.trigger.policy.confirm_samples = Scalar(2);
+  p.trigger.policy.event_at_limit = true;
   // Baselines: scripts/tune_baselines.py (nominal claims of both scenarios, PID also ranked
   // by Monte-Carlo success; docs/tuning.md "Baselines").
   p.pid.kp = vec6<Scalar>(2110.0, 535.0);
@@ -84,6 +95,7 @@ inline ControllerParams<Scalar> table2ControllerParams() {
   p.ismc.speed.alpha2 = vec6<Scalar>(100, 0.1, 0.1, 0.5, 1, 1.2);
   p.trigger.sigma = vec6<Scalar>(0.01, 0.01);
   p.trigger.xi = vec6<Scalar>(10.0, 10.0);
+  p.trigger.policy = TriggerPolicyParams<Scalar>();  // the paper's static rule
   const Vector6<Scalar> tau_dM = vec6<Scalar>(10, 9, 3, 4, 2, 6);
   const Scalar tau_M = Scalar(200);
   const Vector6<Scalar> m_jj =
