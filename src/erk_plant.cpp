@@ -35,8 +35,10 @@ void erkErrHandler(int error_code, const char* module, const char* function, con
   static_cast<ErkPlant*>(user)->solverMessage(error_code, module, function, msg);
 }
 
+// The serial vector's data directly (NV_DATA_S): N_VGetArrayPointer is two calls into the
+// shared library per RHS evaluation.
 int erkRhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
-  return static_cast<ErkPlant*>(user)->evalRhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+  return static_cast<ErkPlant*>(user)->evalRhs(t, NV_DATA_S(y), NV_DATA_S(ydot));
 }
 
 struct ContextDeleter {
@@ -144,6 +146,11 @@ ErkPlant::ErkPlant(const PlantVehicle& vehicle, const Disturbance& disturbance,
   check(ERKStepSetUserData(mem, this), "ERKStepSetUserData");
   check(sundials::setErkMessageHandler<erkErrHandler>(ctx, mem, this), "error handler");
   check(ERKStepSetTableName(mem, erkTableName(options_.table)), "ERKStepSetTableName");
+  // The plant returns at stop times only, where ERKStep still evaluates its dense output
+  // (arkGetDky at the stop time): the default Hermite degree (4 for Cash-Karp) costs one RHS
+  // evaluation per period for it. Degree 1 gives y_new there exactly (weights -0 and 1)
+  // without one.
+  check(ERKStepSetInterpolantDegree(mem, 1), "ERKStepSetInterpolantDegree");
   // rtol |y| + atol as ERKStepSStolerances, in one pass instead of four vector operations;
   check(ERKStepWFtolerances(mem, errorWeights), "ERKStepWFtolerances");
   check(ERKStepSetMaxNumSteps(mem, options_.max_steps), "ERKStepSetMaxNumSteps");
@@ -215,7 +222,7 @@ AdvanceResult ErkPlant::advance(double t0, double t1, const Vector6<double>& tau
     ++continuations_;
   } else {
     ++reinits_;
-    Eigen::Map<Vec12>(N_VGetArrayPointer(y)) = x;
+    Eigen::Map<Vec12>(NV_DATA_S(y)) = x;
     flag = ERKStepReset(mem, t0, y);
     if (flag < 0) return fail(flag, "ERKStepReset");
     init_step_ = tiled(h_natural_, t1 - t0);
@@ -251,7 +258,7 @@ AdvanceResult ErkPlant::advance(double t0, double t1, const Vector6<double>& tau
   if (std::abs(tret - t1) > 1e-12 * std::max(1.0, std::abs(t1)))
     return fail(flag,
                 "ERKStep returned at t = " + std::to_string(tret) + " instead of the stop time");
-  x = Eigen::Map<const Vec12>(N_VGetArrayPointer(y));
+  x = Eigen::Map<const Vec12>(NV_DATA_S(y));
   if (!x.allFinite()) {
     res.ok = false;
     res.flag = flag;
