@@ -29,10 +29,10 @@ inline constexpr OpCount kPlantRhs{235, 12};           // CvodePlant::evalRhs
 inline constexpr OpCount kPlantRhsSharedTrig{235, 6};  // + 12 trig per control period
 // ErkPlant::evalRhs = PlantRhs::fast: fastEulerTrig 120 (per angle: k 1, reduction 6, r^2 1,
 // sin series 15, cos series 17), etaDot 55, Model::bias from EulerTrig 81, the force sum 12,
-// the disturbance by angle addition 151 (t - t0 1; per channel omega d 1, x^2 1, the sin
-// series to x^7 9, the cos series to x^8 11, the addition 3), M^-1 by its blocks 14; no
-// trig call (+ 12 trig and A(tau) once per control period, beginPeriod).
-inline constexpr OpCount kPlantRhsFast{433, 0};
+// the disturbance's degree-8 Taylor polynomial in Horner form 97 (t - t0 1; 8 multiply-adds
+// of the six channels 96), M^-1 by its blocks 14; no trig call (+ 12 trig, the polynomial's
+// coefficients and A(tau) once per control period, beginPeriod).
+inline constexpr OpCount kPlantRhsFast{379, 0};
 
 inline OpCount controllerOps(ControllerKind kind) {
   switch (kind) {

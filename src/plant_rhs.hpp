@@ -4,15 +4,18 @@
 ///  - exact(): what CVODE integrates (sin per disturbance channel per call, the library's
 ///    Model::accelerations); its results are the reference outputs, kept bit for bit;
 ///  - fast(): the same equations with the work that is constant over one control period done
-///    once per period by beginPeriod(): A(tau), and sin, cos of omega_i t0 + phase_i, from
-///    which the disturbance at t0 + d follows by the angle-addition formula with short
-///    Taylor series of sin, cos(omega_i d) (|omega_i d| <= kSeriesArg: truncation below 1e-17
-///    relative; a channel beyond it calls std::sin); and M^-1 applied through its nonzero
+///    once per period by beginPeriod(): A(tau), and the disturbance's Taylor polynomial in
+///    d = t - t0 about the period's anchor t0 (degree 8 from sin, cos of omega_i t0 + phase_i,
+///    evaluated in Horner form for the six channels at once; |omega_i d| <= kSeriesArg:
+///    truncation below 1e-17 relative; beyond it every channel calls std::sin); and M^-1
+///    applied through its nonzero
 ///    entries (two 2x2 blocks and a diagonal for the paper's M; any other pattern uses the
 ///    full product), and the Euler angles' sines and cosines by fastSinCos. Used by the ERK
 ///    plant; docs/performance.md has both operation counts.
 /// Host-only.
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "current.hpp"
@@ -230,39 +233,48 @@ class PlantRhs {
     return 0;
   }
 
+  /// Degree of the disturbance's per-period Taylor polynomial: its remainder is below
+  /// amplitude_i kSeriesArg^9 / 9! = 5.4e-18 amplitude_i.
+  static constexpr int kDisturbanceDegree = 8;
+
   /// Anchors the disturbance at t0 (the ERK plant passes the period's midpoint) and holds
-  /// the (clipped) thrust tau: 12 trig calls.
+  /// the (clipped) thrust tau: 12 trig calls. The coefficient of d^k of amplitude_i
+  /// sin(a_i + omega_i d), a_i = omega_i t0 + phase_i, is amplitude_i sin^(k)(a_i)
+  /// omega_i^k / k! (the derivatives of sin cycle through sin, cos, -sin, -cos).
   void beginPeriod(double t0, const Vec6& tau) {
     t0_ = t0;
     force_ = actuation(tau);
+    double omega_max = 0;
     for (int i = 0; i < 6; ++i) {
-      const double a = dist_.omega(i) * t0 + dist_.phase(i);
-      s0_(i) = dist_.amplitude(i) * std::sin(a);
-      c0_(i) = dist_.amplitude(i) * std::cos(a);
+      const double w = dist_.omega(i);
+      const double a = w * t0 + dist_.phase(i);
+      const double s = dist_.amplitude(i) * std::sin(a);
+      const double c = dist_.amplitude(i) * std::cos(a);
+      const double cycle[4] = {s, c, -s, -c};
+      double wk = 1;  // omega_i^k / k!
+      for (int k = 0; k <= kDisturbanceDegree; ++k) {
+        poly_(i, k) = cycle[k % 4] * wk;
+        wk *= w / (k + 1);
+      }
+      omega_max = std::max(omega_max, std::abs(w));
     }
+    series_span_ = omega_max > 0 ? kSeriesArg / omega_max : std::numeric_limits<double>::infinity();
   }
 
-  /// The disturbance at t from the period's anchor (beginPeriod): per channel, with
-  /// x = omega_i (t - anchor), amplitude_i sin(a0 + x) = s0 cos x + c0 sin x, the series of
-  /// sin x to x^7 and cos x to x^8 (|x| <= kSeriesArg: truncation below 1e-17 relative);
-  /// a channel beyond kSeriesArg is evaluated directly.
+  /// The disturbance at t from the period's anchor (beginPeriod): for |t - anchor| <=
+  /// kSeriesArg / max_i |omega_i| the Taylor polynomial in Horner form, the six channels
+  /// together (8 multiply-adds of 6-vectors); farther, amplitude_i sin(omega_i t + phase_i)
+  /// directly.
   Vec6 disturbanceAt(double t) const {
     const double d = t - t0_;
-    Vec6 out;
-    for (int i = 0; i < 6; ++i) {
-      const double x = dist_.omega(i) * d;
-      if (std::abs(x) <= kSeriesArg) {
-        const double x2 = x * x;
-        const double sn =
-            x * (1.0 - x2 * (1.0 / 6) * (1.0 - x2 * (1.0 / 20) * (1.0 - x2 * (1.0 / 42))));
-        const double cs =
-            1.0 -
-            x2 * 0.5 * (1.0 - x2 * (1.0 / 12) * (1.0 - x2 * (1.0 / 30) * (1.0 - x2 * (1.0 / 56))));
-        out(i) = s0_(i) * cs + c0_(i) * sn;
-      } else {
-        out(i) = dist_.amplitude(i) * std::sin(dist_.omega(i) * t + dist_.phase(i));
-      }
+    if (std::abs(d) <= series_span_) {
+      Vec6 acc = poly_.col(kDisturbanceDegree);
+      for (int k = kDisturbanceDegree - 1; k >= 0; --k) acc = acc * d + poly_.col(k);
+      return acc;
     }
+    Vec6 out;
+    for (int i = 0; i < 6; ++i)
+      out(i) = dist_.amplitude(i) * std::sin(dist_.omega(i) * t + dist_.phase(i));
     return out;
   }
 
@@ -335,8 +347,10 @@ class PlantRhs {
   bool block_minv_ = false;
   double t0_ = 0;
   Vec6 force_ = Vec6::Zero();
-  Vec6 s0_ = Vec6::Zero();  // amplitude_i sin(omega_i t0 + phase_i)
-  Vec6 c0_ = Vec6::Zero();  // amplitude_i cos(omega_i t0 + phase_i)
+  // Column k: the coefficients of (t - t0)^k of the six disturbance channels.
+  Eigen::Matrix<double, 6, kDisturbanceDegree + 1> poly_ =
+      Eigen::Matrix<double, 6, kDisturbanceDegree + 1>::Zero();
+  double series_span_ = 0;  // kSeriesArg / max_i |omega_i|
   const CurrentField* current_ = nullptr;
   bool has_transient_ = false;
   Vec6 transient_ = Vec6::Zero();

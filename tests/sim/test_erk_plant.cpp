@@ -176,6 +176,45 @@ TEST_CASE("erk plant: the fast right-hand side equals CVODE's", "[sim][plant][er
   CHECK(rhs.blockMinv());
 }
 
+TEST_CASE("erk plant: the disturbance's per-period polynomial is within a few ulp",
+          "[sim][plant][erk]") {
+  // Against amplitude sin(a + omega d) in long double, a = omega t0 + phase rounded as in
+  // beginPeriod (the anchor's own rounding is the same for every form): truncation
+  // (below 5.4e-18 amplitude at |omega d| = kSeriesArg) and the rounding of the
+  // coefficients and of Horner's rule.
+  Disturbance d = paperDisturbance();
+  d.omega(5) = -0.7;  // a negative frequency, and the largest one (it sets the span)
+  const VehicleParams<double> v;
+  PlantRhs rhs(v, d, 1e-3);
+  const double span = PlantRhs::kSeriesArg / 0.7;
+  double worst = 0;  // relative to the amplitude
+  for (int p = 0; p < 40; ++p) {
+    const double t0 = 0.05 + 2.6 * p * (1 + 1e-3 * p);  // up to 105 s, every phase
+    rhs.beginPeriod(t0, Vector6<double>::Zero());
+    for (int j = -50; j <= 50; ++j) {
+      const double t = t0 + 0.999 * span * j / 50.0;  // inside the span
+      const Vector6<double> got = rhs.disturbanceAt(t);
+      for (int i = 0; i < 6; ++i) {
+        const double a = d.omega(i) * t0 + d.phase(i);
+        const long double x = static_cast<long double>(d.omega(i)) * (t - t0);
+        const long double ref = d.amplitude(i) * std::sin(static_cast<long double>(a) + x);
+        worst = std::max(worst, static_cast<double>(std::abs(got(i) - ref)) / d.amplitude(i));
+      }
+    }
+  }
+  CHECK(worst <= 3e-16);  // measured 2.1e-16 (the angle-addition form it replaced: 3.2e-16)
+  // Beyond the span: libm's sin of the whole argument (what Disturbance::evaluate does).
+  rhs.beginPeriod(10.0, Vector6<double>::Zero());
+  for (const double t : {10.0 + 1.01 * span, 10.0 - 1.01 * span, 17.0})
+    CHECK((rhs.disturbanceAt(t) - d.evaluate(t)).cwiseAbs().maxCoeff() == 0.0);
+  // Still water: no frequency, the constant term (amplitude sin(phase)) everywhere.
+  Disturbance still = d;
+  still.omega.setZero();
+  PlantRhs flat(v, still, 1e-3);
+  flat.beginPeriod(3.0, Vector6<double>::Zero());
+  CHECK((flat.disturbanceAt(1e4) - still.evaluate(1e4)).cwiseAbs().maxCoeff() == 0.0);
+}
+
 TEST_CASE("erk plant: fastSinCos is within an ulp or two of libm", "[sim][plant][erk]") {
   double worst = 0;
   for (int i = -200000; i <= 200000; ++i) {
