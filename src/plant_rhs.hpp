@@ -43,7 +43,11 @@ inline void fastSinCos(double x, double& s, double& c) {
   constexpr double kPio2a = 1.57079632673412561417e+00;
   constexpr double kPio2b = 6.07710050630396597660e-11;
   constexpr double kPio2c = 2.02226624871116645580e-21;
-  const double k = std::nearbyint(x * kTwoOverPi);
+  // k = nearbyint(x 2/pi) without the library call (SSE2 has no rounding instruction):
+  // adding and subtracting 1.5 * 2^52 rounds |y| < 2^51 to the nearest integer, ties to
+  // even, in the default rounding mode, as nearbyint does.
+  constexpr double kRound = 6755399441055744.0;  // 1.5 * 2^52
+  const double k = (x * kTwoOverPi + kRound) - kRound;
   const double r = ((x - k * kPio2a) - k * kPio2b) - k * kPio2c;
   const double r2 = r * r;
   // 1/n! with alternating signs.
