@@ -56,12 +56,20 @@ inline void fastSinCos(double x, double& s, double& c) {
   constexpr double c2 = -0.5, c4 = 1.0 / 24, c6 = -1.0 / 720, c8 = 1.0 / 40320,
                    c10 = -1.0 / 3628800, c12 = 1.0 / 479001600, c14 = -1.0 / 87178291200.0,
                    c16 = 1.0 / 20922789888000.0;
-  const double sr =
-      r + r * r2 * (s3 + r2 * (s5 + r2 * (s7 + r2 * (s9 + r2 * (s11 + r2 * (s13 + r2 * s15))))));
-  const double cr =
-      1.0 +
-      r2 * (c2 +
-            r2 * (c4 + r2 * (c6 + r2 * (c8 + r2 * (c10 + r2 * (c12 + r2 * (c14 + r2 * c16)))))));
+  // Both series in one Horner recurrence on (sin, cos) pairs (one SSE2 / NEON operation per
+  // step instead of two); the sin lane starts at 0, so s15 + r2 * 0 = s15 and every later
+  // step is the scalar recurrence's, bit for bit.
+  using Pair = Eigen::Array2d;
+  Pair acc(0.0, c16);
+  acc = Pair(s15, c14) + r2 * acc;
+  acc = Pair(s13, c12) + r2 * acc;
+  acc = Pair(s11, c10) + r2 * acc;
+  acc = Pair(s9, c8) + r2 * acc;
+  acc = Pair(s7, c6) + r2 * acc;
+  acc = Pair(s5, c4) + r2 * acc;
+  acc = Pair(s3, c2) + r2 * acc;
+  const double sr = r + r * r2 * acc(0);
+  const double cr = 1.0 + r2 * acc(1);
   switch (static_cast<long>(k) & 3) {
     case 0:
       s = sr;
