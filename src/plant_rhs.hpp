@@ -328,7 +328,9 @@ class PlantRhs {
   bool kinematics(const double* y, double* ydot, RhsFlags& flags, Vec6& nu, EulerTrig<double>& trig,
                   TrigOf trigOf) const {
     const Eigen::Map<const Vec12> x(y);
-    if (!x.allFinite()) {
+    // allFinite() as one vector sum: x_j * 0 is +-0 for a finite x_j and NaN for an
+    // infinite or NaN one, so the sum is 0 exactly when every entry is finite.
+    if (!((x.array() * 0.0).sum() == 0.0)) {
       flags.non_finite = true;
       return false;
     }
