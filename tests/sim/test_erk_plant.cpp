@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "erk_plant.hpp"
@@ -249,6 +250,43 @@ TEST_CASE("erk plant: a non-finite state and the gimbal guard fail the advance",
   SolverOptions adams;
   CHECK_THROWS_AS(ErkPlant(v, paperDisturbance(), adams, 1e-3, kThrustLimit),
                   std::invalid_argument);
+}
+
+TEST_CASE("erk plant: both RHS forms reject every non-finite entry and no finite one",
+          "[sim][plant][erk]") {
+  // The finiteness check is a sum of x_j * 0: each of +inf, -inf and NaN in each place
+  // (also +inf and -inf together, whose sum alone would cancel) fails; large and signed-zero
+  // finite states pass.
+  const VehicleParams<double> v;
+  PlantRhs rhs(v, paperDisturbance(), 1e-3);
+  const Vector6<double> tau = thrust(1).cwiseMin(kThrustLimit);
+  rhs.beginPeriod(0.05, tau);
+  const double inf = std::numeric_limits<double>::infinity();
+  auto rejected = [&](const Vec12& x) {
+    Vec12 a, b;
+    RhsFlags fe, ff;
+    const int re = rhs.exact(0.05, x.data(), a.data(), tau, fe);
+    const int rf = rhs.fast(0.05, x.data(), b.data(), ff);
+    CHECK(re == rf);
+    CHECK(fe.non_finite == ff.non_finite);
+    return rf != 0 && ff.non_finite;
+  };
+  for (int j = 0; j < 12; ++j)
+    for (const double bad : {inf, -inf, std::nan("")}) {
+      Vec12 x = startState();
+      x(j) = bad;
+      INFO("entry " << j << " = " << bad);
+      CHECK(rejected(x));
+    }
+  Vec12 both = startState();
+  both(0) = inf;
+  both(7) = -inf;
+  CHECK(rejected(both));
+  Vec12 big = startState();
+  big(0) = 1e300;
+  big(1) = -1e300;
+  big(2) = -0.0;
+  CHECK_FALSE(rejected(big));
 }
 
 TEST_CASE("closed loop: an erk scenario meets the paper's claims", "[sim][closed_loop][erk]") {
