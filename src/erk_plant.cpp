@@ -53,6 +53,8 @@ struct ErkDeleter {
 
 /// z = sum_i c_i X_i for vectors of kStates (z may be X_0), ERKStep's stage and solution
 /// combinations: the serial version's general loops cost more than the arithmetic here.
+/// Terms with c_i = 0 after the first are skipped (Cash-Karp's solution weights b_2 = b_5 =
+/// 0 and b_2 - d_2 = 0): adding 0 x_j changes no finite sum.
 // NOLINTNEXTLINE(readability-non-const-parameter): the signature of N_Vector_Ops
 int linearCombination12(int nvec, sunrealtype* c, N_Vector* X, N_Vector z) {
   double acc[kStates];
@@ -60,6 +62,7 @@ int linearCombination12(int nvec, sunrealtype* c, N_Vector* X, N_Vector z) {
   for (int j = 0; j < kStates; ++j) acc[j] = c[0] * x0[j];
   for (int i = 1; i < nvec; ++i) {
     const double ci = c[i];
+    if (ci == 0.0) continue;
     const double* xi = NV_DATA_S(X[i]);
     for (int j = 0; j < kStates; ++j) acc[j] += ci * xi[j];
   }
@@ -87,13 +90,10 @@ sunrealtype wrmsNorm12(N_Vector x, N_Vector w) {
 /// The error weights 1 / (rtol |y_j| + atol) in one pass (ERKStepWFtolerances).
 int errorWeights(N_Vector y, N_Vector ewt, void* user) {
   const SolverOptions& o = static_cast<const ErkPlant*>(user)->options();
-  const double* yd = NV_DATA_S(y);
-  double* wd = NV_DATA_S(ewt);
-  for (int j = 0; j < kStates; ++j) {
-    const double tol = o.rtol * std::abs(yd[j]) + o.atol;
-    if (!(tol > 0)) return -1;
-    wd[j] = 1.0 / tol;
-  }
+  using V = Eigen::Array<double, kStates, 1>;
+  const V tol = o.rtol * Eigen::Map<const V>(NV_DATA_S(y)).abs() + o.atol;
+  if (!(tol > 0).all()) return -1;  // also for a NaN
+  Eigen::Map<V>(NV_DATA_S(ewt)) = tol.inverse();
   return 0;
 }
 
