@@ -27,12 +27,14 @@ inline constexpr OpCount kGate{48, 0};           // update, 6 channels
 inline constexpr OpCount kModelAccelerations{162, 3};
 inline constexpr OpCount kPlantRhs{235, 12};           // CvodePlant::evalRhs
 inline constexpr OpCount kPlantRhsSharedTrig{235, 6};  // + 12 trig per control period
-// ErkPlant::evalRhs = PlantRhs::fast: fastEulerTrig 120 (per angle: k 1, reduction 6, r^2 1,
-// sin series 15, cos series 17), etaDot 55, Model::bias from EulerTrig 81, the force sum 12,
-// the disturbance's degree-8 Taylor polynomial in Horner form 97 (t - t0 1; 8 multiply-adds
-// of the six channels 96), M^-1 by its blocks 14; no trig call (+ 12 trig, the polynomial's
-// coefficients and A(tau) once per control period, beginPeriod).
-inline constexpr OpCount kPlantRhsFast{379, 0};
+// ErkPlant::evalRhs = PlantRhs::fast: the finiteness check 23 (x_j * 0 12, their sum 11),
+// fastEulerTrig 129 (per angle: k 3 (x 2/pi, + and - the rounding constant), reduction 6,
+// r^2 1, the sin and cos series as one Horner recurrence on pairs 28, sr 3, cr 2), etaDot
+// 55, Model::bias from EulerTrig 81, the force sum 12, the disturbance's degree-8 Taylor
+// polynomial in Horner form 97 (t - t0 1; 8 multiply-adds of the six channels 96), M^-1 by
+// its blocks 14; no trig call (+ 12 trig, the polynomial's coefficients and A(tau) once per
+// control period, beginPeriod).
+inline constexpr OpCount kPlantRhsFast{411, 0};
 
 inline OpCount controllerOps(ControllerKind kind) {
   switch (kind) {
