@@ -35,8 +35,10 @@ void erkErrHandler(int error_code, const char* module, const char* function, con
   static_cast<ErkPlant*>(user)->solverMessage(error_code, module, function, msg);
 }
 
+// The serial vector's data directly (NV_DATA_S): N_VGetArrayPointer is two calls into the
+// shared library per RHS evaluation.
 int erkRhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
-  return static_cast<ErkPlant*>(user)->evalRhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+  return static_cast<ErkPlant*>(user)->evalRhs(t, NV_DATA_S(y), NV_DATA_S(ydot));
 }
 
 struct ContextDeleter {
@@ -51,6 +53,8 @@ struct ErkDeleter {
 
 /// z = sum_i c_i X_i for vectors of kStates (z may be X_0), ERKStep's stage and solution
 /// combinations: the serial version's general loops cost more than the arithmetic here.
+/// Terms with c_i = 0 after the first are skipped (Cash-Karp's solution weights b_2 = b_5 =
+/// 0 and b_2 - d_2 = 0): adding 0 x_j changes no finite sum.
 // NOLINTNEXTLINE(readability-non-const-parameter): the signature of N_Vector_Ops
 int linearCombination12(int nvec, sunrealtype* c, N_Vector* X, N_Vector z) {
   double acc[kStates];
@@ -58,6 +62,7 @@ int linearCombination12(int nvec, sunrealtype* c, N_Vector* X, N_Vector z) {
   for (int j = 0; j < kStates; ++j) acc[j] = c[0] * x0[j];
   for (int i = 1; i < nvec; ++i) {
     const double ci = c[i];
+    if (ci == 0.0) continue;
     const double* xi = NV_DATA_S(X[i]);
     for (int j = 0; j < kStates; ++j) acc[j] += ci * xi[j];
   }
@@ -85,13 +90,10 @@ sunrealtype wrmsNorm12(N_Vector x, N_Vector w) {
 /// The error weights 1 / (rtol |y_j| + atol) in one pass (ERKStepWFtolerances).
 int errorWeights(N_Vector y, N_Vector ewt, void* user) {
   const SolverOptions& o = static_cast<const ErkPlant*>(user)->options();
-  const double* yd = NV_DATA_S(y);
-  double* wd = NV_DATA_S(ewt);
-  for (int j = 0; j < kStates; ++j) {
-    const double tol = o.rtol * std::abs(yd[j]) + o.atol;
-    if (!(tol > 0)) return -1;
-    wd[j] = 1.0 / tol;
-  }
+  using V = Eigen::Array<double, kStates, 1>;
+  const V tol = o.rtol * Eigen::Map<const V>(NV_DATA_S(y)).abs() + o.atol;
+  if (!(tol > 0).all()) return -1;  // also for a NaN
+  Eigen::Map<V>(NV_DATA_S(ewt)) = tol.inverse();
   return 0;
 }
 
@@ -144,6 +146,11 @@ ErkPlant::ErkPlant(const PlantVehicle& vehicle, const Disturbance& disturbance,
   check(ERKStepSetUserData(mem, this), "ERKStepSetUserData");
   check(sundials::setErkMessageHandler<erkErrHandler>(ctx, mem, this), "error handler");
   check(ERKStepSetTableName(mem, erkTableName(options_.table)), "ERKStepSetTableName");
+  // The plant returns at stop times only, where ERKStep still evaluates its dense output
+  // (arkGetDky at the stop time): the default Hermite degree (4 for Cash-Karp) costs one RHS
+  // evaluation per period for it. Degree 1 gives y_new there exactly (weights -0 and 1)
+  // without one.
+  check(ERKStepSetInterpolantDegree(mem, 1), "ERKStepSetInterpolantDegree");
   // rtol |y| + atol as ERKStepSStolerances, in one pass instead of four vector operations;
   check(ERKStepWFtolerances(mem, errorWeights), "ERKStepWFtolerances");
   check(ERKStepSetMaxNumSteps(mem, options_.max_steps), "ERKStepSetMaxNumSteps");
@@ -215,7 +222,7 @@ AdvanceResult ErkPlant::advance(double t0, double t1, const Vector6<double>& tau
     ++continuations_;
   } else {
     ++reinits_;
-    Eigen::Map<Vec12>(N_VGetArrayPointer(y)) = x;
+    Eigen::Map<Vec12>(NV_DATA_S(y)) = x;
     flag = ERKStepReset(mem, t0, y);
     if (flag < 0) return fail(flag, "ERKStepReset");
     init_step_ = tiled(h_natural_, t1 - t0);
@@ -251,7 +258,7 @@ AdvanceResult ErkPlant::advance(double t0, double t1, const Vector6<double>& tau
   if (std::abs(tret - t1) > 1e-12 * std::max(1.0, std::abs(t1)))
     return fail(flag,
                 "ERKStep returned at t = " + std::to_string(tret) + " instead of the stop time");
-  x = Eigen::Map<const Vec12>(N_VGetArrayPointer(y));
+  x = Eigen::Map<const Vec12>(NV_DATA_S(y));
   if (!x.allFinite()) {
     res.ok = false;
     res.flag = flag;
