@@ -321,3 +321,40 @@ TEST_CASE("montecarlo: the summary records the integrator; fast ERK unless told 
   const auto& b = cv["records"][0]["final_max"]["position_m"];
   CHECK(a.get<double>() == Approx(b.get<double>()).epsilon(1e-4));
 }
+
+TEST_CASE("montecarlo: the default trigger keeps EDLISMC near DLISMC at few updates",
+          "[sim][montecarlo][robust]") {
+  // Issue 14's target, on the first 100 runs of the README's set (seed 1): EDLISMC with the
+  // default gains and trigger (confirmed rule, limit events) succeeds within a few points of
+  // DLISMC on the same gains, with a median of about 15 % of the updates. The paper's static
+  // rule without limit events, on the same gains, needs far more updates and loses runs.
+  // Measured: S1 91 % vs 94 %, median 877.5; S2 89 % vs 88 %, median 902.5; the paper's
+  // rule S1 about 86 % at 1420 updates (docs/tuning.md, "The robust search").
+  MonteCarloConfig c;
+  c.runs = 100;
+  c.seed = 1;
+  c.controllers = {ControllerKind::kEdlismc, ControllerKind::kDlismc};
+  for (const char* name : {"scenario1", "scenario2"}) {
+    INFO(name);
+    const Scenario base =
+        loadScenario(std::string(UUVTRACK_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
+    const nlohmann::ordered_json doc = runMonteCarlo(base, c, Shard{}, 2, false);
+    const auto& e = doc["summary"]["controllers"]["edlismc"];
+    const auto& d = doc["summary"]["controllers"]["dlismc"];
+    const double se = e["success_rate"].get<double>(), sd = d["success_rate"].get<double>();
+    CHECK(se >= sd - 0.05);
+    CHECK(se >= 0.85);
+    CHECK(e["triggers"]["p50"].get<double>() <= 0.16 * 6000);
+    if (std::string(name) == "scenario1") {
+      Scenario paper = base;
+      auto& trig = paper.controllers[static_cast<std::size_t>(ControllerKind::kEdlismc)].trigger;
+      trig.policy = TriggerPolicyParams<double>();  // static, no limit events
+      MonteCarloConfig ce = c;
+      ce.controllers = {ControllerKind::kEdlismc};
+      const nlohmann::ordered_json p = runMonteCarlo(paper, ce, Shard{}, 2, false);
+      const auto& pe = p["summary"]["controllers"]["edlismc"];
+      CHECK(pe["triggers"]["p50"].get<double>() >= 0.2 * 6000);
+      CHECK(pe["success_rate"].get<double>() <= se - 0.02);
+    }
+  }
+}
