@@ -10,7 +10,8 @@ in numpy with its derivatives.
     cmake --preset default && cmake --build --preset default -j2
     PYTHONPATH=build/default/python python3 examples/python/euler_loop.py [--no-show]
 
-Options: --controller edlismc|dlismc|pid|dlpid, --policy static|dynamic|filtered,
+Options: --controller edlismc|dlismc|pid|dlpid, --policy static|dynamic|filtered|confirmed
+(default: the library's, confirmed),
 --duration SECONDS, --out FILE.png, --no-show (headless: the Agg backend, the figure only
 written).
 """
@@ -37,9 +38,9 @@ def helix(t, radius=10.0, omega=0.025 * np.pi, z0=1.0, climb=0.25,
     return uuvtrack.Reference(eta, eta_dot, eta_ddot)
 
 
-def simulate(kind="edlismc", policy="static", duration=100.0, h=0.005):
+def simulate(kind="edlismc", policy=None, duration=100.0, h=0.005):
     params = uuvtrack.default_params(kind)
-    if "trigger" in params:
+    if "trigger" in params and policy:
         params["trigger"]["policy"]["kind"] = policy
     ctrl = uuvtrack.Controller(params)
     model = uuvtrack.Model()
@@ -96,7 +97,8 @@ def plot(log, out, show):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--controller", default="edlismc", choices=uuvtrack.controller_kinds())
-    ap.add_argument("--policy", default="static", choices=["static", "dynamic", "filtered"])
+    ap.add_argument("--policy", default=None, choices=["static", "dynamic", "filtered", "confirmed"],
+                    help="trigger rule (default: the library's default)")
     ap.add_argument("--duration", type=float, default=100.0, help="[s]")
     ap.add_argument("--out", default="euler_loop.png")
     ap.add_argument("--no-show", action="store_true", help="write the figure only (headless)")

@@ -62,7 +62,7 @@ def test_every_kind_regulates_to_a_setpoint(kind):
         assert sent == 6 * 300  # time-triggered: every channel, every sample
 
 
-@pytest.mark.parametrize("policy", ["static", "dynamic", "filtered"])
+@pytest.mark.parametrize("policy", ["static", "dynamic", "filtered", "confirmed"])
 def test_every_trigger_policy(policy):
     p = uuvtrack.default_params("edlismc")
     p["trigger"]["policy"]["kind"] = policy

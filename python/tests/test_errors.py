@@ -15,7 +15,7 @@ import uuvtrack.sim
      "must be > 0"),
     ({"kind": "edlismc", "trigger": {"sigma": 1.5}}, "trigger.sigma", "must be in [0, 1)"),
     ({"kind": "edlismc", "trigger": {"policy": {"kind": "sometimes"}}}, "trigger.policy.kind",
-     "'sometimes' is not one of: static, dynamic, filtered"),
+     "'sometimes' is not one of: static, dynamic, filtered, confirmed"),
     ({"kind": "edlismc", "trigger": {"policy": {"theta": 0}}}, "trigger.policy.theta",
      "must be > 0"),
     ({"kind": "pid", "kp": [1, 2, 3]}, "kp", "expected 6 values, got 3"),
