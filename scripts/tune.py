@@ -2,14 +2,17 @@
 """Gain search and trigger/error trade-off for EDLISMC on the paper's two scenarios.
 
 Runs the uuvsim binary on copies of scenarios/scenario1.yaml and scenario2.yaml whose
-`controllers:` block is replaced by an `edlismc:` override. A parameter point is a small
-dict (rates per loop and per translational/rotational group, plus per-channel xi):
+`controllers:` block is replaced by `edlismc:` and `dlismc:` overrides (DLISMC with the same
+gains). A parameter point is a small dict (rates per loop and per translational/rotational
+group, per-channel xi and the trigger rule):
 
     Kl_t, Kl_r    location alpha2/alpha1 [1/s]      el_t, el_r   location eps [1/s]
     a1l_t, a1l_r  location alpha1 [-]
     Ks_t, Ks_r    speed alpha2/alpha1 [1/s]         es_t, es_r   speed eps [1/s]
     a1s_t, a1s_r  speed alpha1 [-]
     sigma [-], xi [6 values, N and N m]
+    policy        the trigger.policy section (kind, confirm_samples, event_at_limit, ...)
+    min_interval  [s] (optional)
 
 Usage:
     scripts/tune.py show POINT.json            evaluate one point on both scenarios
@@ -24,6 +27,7 @@ The objective of `search`: minimise the larger of the two scenarios' EDLISMC tri
 subject to every error claim met with final_max <= margin x claim.
 """
 import argparse
+import contextlib
 import functools
 import json
 import math
@@ -58,7 +62,7 @@ def point_from_dump(edlismc):
                 el_t=loc["eps"][0], el_r=loc["eps"][3], a1l_t=loc["alpha1"][0], a1l_r=loc["alpha1"][3],
                 Ks_t=r(spd["alpha2"][0] / spd["alpha1"][0]), Ks_r=r(spd["alpha2"][3] / spd["alpha1"][3]),
                 es_t=spd["eps"][0], es_r=spd["eps"][3], a1s_t=spd["alpha1"][0], a1s_r=spd["alpha1"][3],
-                sigma=trig["sigma"][0], xi=list(trig["xi"]))
+                sigma=trig["sigma"][0], xi=list(trig["xi"]), policy=dict(trig["policy"]))
 
 
 @functools.lru_cache(maxsize=1)
@@ -128,13 +132,22 @@ def scenario_with(scn, p):
     return "\n".join(out) + "\n"
 
 
-def run_one(job):
-    scn, p = job
+@contextlib.contextmanager
+def scenario_copy(scn, p):
+    """A temporary folder holding scenario `scn` with point p's controllers: (folder, file)."""
     d = tempfile.mkdtemp(prefix="uuvtune-")
     try:
         path = os.path.join(d, scn + ".yaml")
         with open(path, "w") as f:
             f.write(scenario_with(scn, p))
+        yield d, path
+    finally:
+        shutil.rmtree(d, ignore_errors=True)
+
+
+def run_one(job):
+    scn, p = job
+    with scenario_copy(scn, p) as (d, path):
         r = subprocess.run([SIM, "run", path, "--controller", "edlismc", "--out", d + "/o",
                             "--solver", SOLVER],
                            capture_output=True, text=True)
@@ -147,8 +160,6 @@ def run_one(job):
             return None
         return {"errors": summary_final_max(s), "claims": summary_claims(s), "triggers": s["triggers"],
                 "total": sum(s["triggers"].values())}
-    finally:
-        shutil.rmtree(d, ignore_errors=True)
 
 
 def evaluate(pool, points):
@@ -180,6 +191,46 @@ def cost(worst, total, margin):
     return total + (0 if worst <= margin else 2000 + 5000 * (worst - margin))
 
 
+# The gain rates of a point (everything but the trigger's entries).
+RATES = ("Kl_t", "Kl_r", "el_t", "el_r", "a1l_t", "a1l_r", "Ks_t", "Ks_r", "es_t", "es_r",
+         "a1s_t", "a1s_r")
+
+
+def perturb_point(rng, p, keys, width, max_changes, sigma_steps):
+    """A copy of point p with 1..max_changes of `keys` changed: a rate or an xi group
+    (xi_uv: surge and sway; xi_w ... xi_r: one channel; xi_t / xi_rot: all translational /
+    rotational) times exp(N(0, width)); sigma moved by one of sigma_steps (within [0, 0.2]);
+    "policy": a rule drawn with its parameter."""
+    q = json.loads(json.dumps(p))
+    for _ in range(rng.randint(1, max_changes)):
+        k = rng.choice(keys)
+        f = math.exp(rng.gauss(0, width))
+        if k in ("xi_t", "xi_rot"):
+            for i in (range(3) if k == "xi_t" else range(3, 6)):
+                q["xi"][i] *= f
+        elif k == "xi_uv":
+            q["xi"][0] *= f
+            q["xi"][1] *= f
+        elif k.startswith("xi_"):
+            q["xi"]["wpqr".index(k[3]) + 2] *= f
+        elif k == "sigma":
+            q["sigma"] = min(0.2, max(0.0, q["sigma"] + rng.choice(sigma_steps)))
+        elif k == "policy":
+            pol = q.setdefault("policy", {})
+            kind = rng.choice(["static", "dynamic", "filtered", "confirmed", "confirmed"])
+            pol["kind"] = kind
+            if kind == "dynamic":
+                pol["theta"] = math.exp(rng.uniform(math.log(0.5), math.log(8)))
+                pol["lambda"] = math.exp(rng.uniform(math.log(0.2), math.log(5)))
+            elif kind == "filtered":
+                pol["filter_time_constant"] = rng.choice([0.02, 0.04, 0.06, 0.1])
+            elif kind == "confirmed":
+                pol["confirm_samples"] = rng.choice([2, 2, 3])
+        else:
+            q[k] *= f
+    return q
+
+
 def search(args):
     rng = random.Random(args.seed)
 
@@ -196,23 +247,10 @@ def search(args):
         p["xi"] = [log_uniform(3, 25)] * 2 + [log_uniform(2, 25)] + [log_uniform(0.5, 5)] * 3
         return p
 
-    rates = [k for k in library_defaults() if k not in ("sigma", "xi")]
+    keys = list(RATES) + ["xi_uv", "xi_w", "xi_p", "xi_q", "xi_r", "sigma"]
 
     def perturb(p):
-        q = json.loads(json.dumps(p))
-        for _ in range(rng.randint(1, 3)):
-            k = rng.choice(rates + ["xi_uv", "xi_w", "xi_p", "xi_q", "xi_r", "sigma"])
-            f = math.exp(rng.gauss(0, 0.25))
-            if k == "xi_uv":
-                q["xi"][0] *= f
-                q["xi"][1] *= f
-            elif k.startswith("xi_"):
-                q["xi"]["wpqr".index(k[3]) + 2] *= f
-            elif k == "sigma":
-                q["sigma"] = min(0.2, max(0.0, q["sigma"] + rng.choice([-0.01, 0.01, 0.02])))
-            else:
-                q[k] *= f
-        return q
+        return perturb_point(rng, p, keys, 0.25, 3, [-0.01, 0.01, 0.02])
 
     with Pool(2) as pool:
         best = json.load(open(args.start)) if args.start else library_defaults()
@@ -238,11 +276,7 @@ def run_mc(scn, p, runs, seed):
     """Monte-Carlo of EDLISMC and DLISMC (the point's gains) on one scenario, the README's
     perturbation set (uuvsim montecarlo's defaults): success rates, EDLISMC's median
     trigger total, or None when uuvsim fails."""
-    d = tempfile.mkdtemp(prefix="uuvtune-mc-")
-    try:
-        path = os.path.join(d, scn + ".yaml")
-        with open(path, "w") as f:
-            f.write(scenario_with(scn, p))
+    with scenario_copy(scn, p) as (d, path):
         out = os.path.join(d, "mc.json")
         r = subprocess.run([SIM, "montecarlo", path, "--runs", str(runs), "--seed", str(seed),
                             "-c", "edlismc", "-c", "dlismc", "--out", out],
@@ -257,8 +291,6 @@ def run_mc(scn, p, runs, seed):
             res[kind] = sum(1 for x in mine if x["success"]) / len(mine)
         res["median"] = statistics.median(x["triggers"] for x in recs if x["controller"] == "edlismc")
         return res
-    finally:
-        shutil.rmtree(d, ignore_errors=True)
 
 
 def robust_cost(nominal, mc, args):
@@ -293,44 +325,17 @@ def describe_robust(cst, nominal, mc):
 
 
 def robust(args):
-    """Gains and trigger parameters against the Monte-Carlo set (issue 14): a random search
-    around the start point, then a local search, each candidate run nominally (both
-    scenarios) and by Monte-Carlo (--mc-runs per scenario, seed --mc-seed)."""
+    """Gains and trigger parameters against the Monte-Carlo set (issue 14): a local search
+    from the start point (steps twice as wide in the first --explore iterations), each
+    candidate run nominally (both scenarios) and by Monte-Carlo (--mc-runs per scenario,
+    seed --mc-seed); a step is kept when it lowers robust_cost."""
     rng = random.Random(args.seed)
     start = json.load(open(args.start)) if args.start else library_defaults()
-    start.setdefault("policy", {"kind": "static", "event_at_limit": True})
-    rates = [k for k in library_defaults() if k not in ("sigma", "xi")]
+    keys = list(RATES) + ["xi_uv", "xi_w", "xi_p", "xi_q", "xi_r", "xi_t", "xi_rot", "sigma",
+                          "policy"]
 
     def perturb(p, width):
-        q = json.loads(json.dumps(p))
-        for _ in range(rng.randint(1, 4)):
-            k = rng.choice(rates + ["xi_uv", "xi_w", "xi_p", "xi_q", "xi_r", "xi_t", "xi_rot",
-                                    "sigma", "policy"])
-            f = math.exp(rng.gauss(0, width))
-            if k in ("xi_t", "xi_rot"):
-                for i in (range(3) if k == "xi_t" else range(3, 6)):
-                    q["xi"][i] *= f
-            elif k == "xi_uv":
-                q["xi"][0] *= f
-                q["xi"][1] *= f
-            elif k.startswith("xi_"):
-                q["xi"]["wpqr".index(k[3]) + 2] *= f
-            elif k == "sigma":
-                q["sigma"] = min(0.2, max(0.0, q["sigma"] + rng.choice([-0.02, -0.01, 0.01, 0.02])))
-            elif k == "policy":
-                pol = q.setdefault("policy", {})
-                kind = rng.choice(["static", "dynamic", "filtered", "confirmed", "confirmed"])
-                pol["kind"] = kind
-                if kind == "dynamic":
-                    pol["theta"] = math.exp(rng.uniform(math.log(0.5), math.log(8)))
-                    pol["lambda"] = math.exp(rng.uniform(math.log(0.2), math.log(5)))
-                elif kind == "filtered":
-                    pol["filter_time_constant"] = rng.choice([0.02, 0.04, 0.06, 0.1])
-                elif kind == "confirmed":
-                    pol["confirm_samples"] = rng.choice([2, 2, 3])
-            else:
-                q[k] *= f
-        return q
+        return perturb_point(rng, p, keys, width, 4, [-0.02, -0.01, 0.01, 0.02])
 
     def evaluate_point(pool, p):
         nominal = evaluate(pool, [p])[0]

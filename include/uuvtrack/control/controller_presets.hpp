@@ -25,8 +25,8 @@ inline Vector6<Scalar> vec6(double translational, double rotational) {
 /// search against the Monte-Carlo set of the README (plant +-20 %, disturbance x0.5 to x2,
 /// noise, initial offsets) that compares EDLISMC with DLISMC on the same gains. With it
 /// EDLISMC meets every error claim of Sec. 5.2 in both paper scenarios (worst final_max /
-/// claim 0.57), and in 1000 Monte-Carlo runs (seed 1) succeeds within 3 points of DLISMC
-/// while sending a median 15 % of the time-triggered updates.
+/// claim 0.56 with CVODE), and in 1000 Monte-Carlo runs (seed 1) succeeds within 3 points
+/// of DLISMC while sending a median 15 % of the time-triggered updates.
 ///
 /// Location loop (rates alpha2/alpha1 and eps in 1/s; 1/alpha1 = boundary layer width):
 /// translation K = 0.17, eps = 1.25, layer 0.52 m; rotation K = 2.41, eps = 2.08, layer

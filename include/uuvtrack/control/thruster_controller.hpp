@@ -76,8 +76,8 @@ class ThrusterController {
 
   /// The same with the law constructed in place from law_args (the arguments of one of
   /// Law's constructors), so that no copy of it is made: firmware that builds the
-  /// controller once does not link the law's copy constructor (about 2 KB of text for a
-  /// ThrusterIsmc on a Cortex-M4).
+  /// controller once does not link the law's copy constructor (548 B of text in the
+  /// 8-thruster Cortex-M4 image, docs/firmware.md).
   template <int K, class... LawArgs>
   ThrusterController(InPlaceLaw /*tag*/, const ControllerParams<Scalar>& params,
                      const ThrusterSetup<Scalar, N, K>& setup, bool event_triggered,
