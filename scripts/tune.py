@@ -13,6 +13,11 @@ group, per-channel xi and the trigger rule):
     sigma [-], xi [6 values, N and N m]
     policy        the trigger.policy section (kind, confirm_samples, event_at_limit, ...)
     min_interval  [s] (optional)
+    coupling      "measured" or "commanded" (optional: the speed loop's coupling option)
+    sigma_r       [-] (optional) sigma of the moments when it differs from the forces'
+
+A rate may also be a list of three, one per axis (u v w for _t, p q r for _r): the
+robust search's steps change one axis at a time ("Kl_r@q") as well as the whole group.
 
 Usage:
     scripts/tune.py show POINT.json            evaluate one point on both scenarios
@@ -21,7 +26,8 @@ Usage:
                                                xi scaled x0.25 ... x3: triggers vs errors
     scripts/tune.py defaults                   prints the library's default set as a point
     scripts/tune.py --solver scenario ...      the scenario files' CVODE plant instead of the
-                                               fast ERK one (uuvsim run --solver fast)
+                                               fast ERK one (uuvsim run --solver fast);
+                                               --solver both: the worse of the two
 
 The objective of `search`: minimise the larger of the two scenarios' EDLISMC trigger totals,
 subject to every error claim met with final_max <= margin x claim.
@@ -44,9 +50,11 @@ from uuvtrack_results import ERROR_FIGURES, MissingBlock, error_heading, read_js
     summary_claims, summary_final_max
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-# The plant integrator of every run: "fast" (uuvsim's ERK setting, docs/performance.md) unless
-# --solver scenario asks for the scenario files' CVODE section.
-SOLVER = "fast"
+# The plant integrators of the nominal runs: "fast" (uuvsim's ERK setting, docs/performance.md)
+# unless --solver asks for the scenario files' CVODE section ("scenario") or for both, where a
+# point's figures are the worse of the two runs (the trigger's event sequence is chaotic: the
+# two integrators' last-bit differences move a scenario's total by a few per cent).
+SOLVERS = ("fast",)
 SIM = os.environ.get("UUVSIM", os.path.join(ROOT, "build", "release", "apps", "uuvsim"))
 SCENARIOS = ("scenario1", "scenario2")
 # The claims (final_max) come from each scenario file's `claims:` block, which uuvsim copies
@@ -57,12 +65,23 @@ SCENARIOS = ("scenario1", "scenario2")
 def point_from_dump(edlismc):
     """A parameter point from the `controllers.edlismc` section of `uuvsim dump --json`."""
     loc, spd, trig = edlismc["location"], edlismc["speed"], edlismc["trigger"]
-    r = lambda x: round(x, 12)  # noqa: E731 (drop the last bits of alpha2 / alpha1)
-    return dict(Kl_t=r(loc["alpha2"][0] / loc["alpha1"][0]), Kl_r=r(loc["alpha2"][3] / loc["alpha1"][3]),
-                el_t=loc["eps"][0], el_r=loc["eps"][3], a1l_t=loc["alpha1"][0], a1l_r=loc["alpha1"][3],
-                Ks_t=r(spd["alpha2"][0] / spd["alpha1"][0]), Ks_r=r(spd["alpha2"][3] / spd["alpha1"][3]),
-                es_t=spd["eps"][0], es_r=spd["eps"][3], a1s_t=spd["alpha1"][0], a1s_r=spd["alpha1"][3],
-                sigma=trig["sigma"][0], xi=list(trig["xi"]), policy=dict(trig["policy"]))
+
+    def group(values):
+        """A number when the three axes agree, else the list of three."""
+        values = [round(x, 12) for x in values]  # drop the last bits of alpha2 / alpha1
+        return values[0] if len(set(values)) == 1 else values
+
+    p = {}
+    for prefix, loop in (("l", loc), ("s", spd)):
+        for suffix, axes in (("_t", range(3)), ("_r", range(3, 6))):
+            p[f"K{prefix}{suffix}"] = group([loop["alpha2"][i] / loop["alpha1"][i] for i in axes])
+            p[f"e{prefix}{suffix}"] = group([loop["eps"][i] for i in axes])
+            p[f"a1{prefix}{suffix}"] = group([loop["alpha1"][i] for i in axes])
+    p.update(sigma=trig["sigma"][0], xi=list(trig["xi"]), policy=dict(trig["policy"]),
+             coupling=edlismc["coupling"])
+    if trig["sigma"][3] != trig["sigma"][0]:
+        p["sigma_r"] = trig["sigma"][3]
+    return p
 
 
 @functools.lru_cache(maxsize=1)
@@ -78,7 +97,19 @@ def library_defaults():
 
 
 def v6(t, r):
-    return f"[{t:.6g}, {t:.6g}, {t:.6g}, {r:.6g}, {r:.6g}, {r:.6g}]"
+    """Six channels from a translational and a rotational value (either may be a list of 3)."""
+    t3 = t if isinstance(t, list) else [t] * 3
+    r3 = r if isinstance(r, list) else [r] * 3
+    return "[" + ", ".join(f"{x:.6g}" for x in t3 + r3) + "]"
+
+
+def times(a, b):
+    """a * b for numbers or lists of 3 (element-wise, a number broadcast)."""
+    if isinstance(a, list) or isinstance(b, list):
+        a3 = a if isinstance(a, list) else [a] * 3
+        b3 = b if isinstance(b, list) else [b] * 3
+        return [x * y for x, y in zip(a3, b3)]
+    return a * b
 
 
 def policy_text(p):
@@ -99,16 +130,17 @@ def controllers_block(p):
     xi = ", ".join(f"{x:.6g}" for x in p["xi"])
     gains = [
         f"    location: {{alpha1: {v6(p['a1l_t'], p['a1l_r'])}, "
-        f"alpha2: {v6(p['a1l_t'] * p['Kl_t'], p['a1l_r'] * p['Kl_r'])}, "
+        f"alpha2: {v6(times(p['a1l_t'], p['Kl_t']), times(p['a1l_r'], p['Kl_r']))}, "
         f"eps: {v6(p['el_t'], p['el_r'])}}}",
         f"    speed: {{alpha1: {v6(p['a1s_t'], p['a1s_r'])}, "
-        f"alpha2: {v6(p['a1s_t'] * p['Ks_t'], p['a1s_r'] * p['Ks_r'])}, "
+        f"alpha2: {v6(times(p['a1s_t'], p['Ks_t']), times(p['a1s_r'], p['Ks_r']))}, "
         f"eps: {v6(p['es_t'], p['es_r'])}}}",
     ]
-    if p.get("anti_windup"):
-        gains.append(f"    anti_windup: {p['anti_windup']}")
+    for key in ("anti_windup", "coupling"):
+        if p.get(key):
+            gains.append(f"    {key}: {p[key]}")
     return "\n".join(["controllers:", "  edlismc:", "    preset: default"] + gains + [
-        f"    trigger: {{sigma: {p['sigma']:.6g}, xi: [{xi}]{policy_text(p)}}}",
+        f"    trigger: {{sigma: {v6(p['sigma'], p.get('sigma_r', p['sigma']))}, xi: [{xi}]{policy_text(p)}}}",
         "  dlismc:", "    preset: default"] + gains)
 
 
@@ -146,10 +178,10 @@ def scenario_copy(scn, p):
 
 
 def run_one(job):
-    scn, p = job
+    scn, p, solver = job
     with scenario_copy(scn, p) as (d, path):
         r = subprocess.run([SIM, "run", path, "--controller", "edlismc", "--out", d + "/o",
-                            "--solver", SOLVER],
+                            "--solver", solver],
                            capture_output=True, text=True)
         summary = os.path.join(d, "o", scn, "edlismc", "summary.json")
         if not os.path.exists(summary):
@@ -162,12 +194,24 @@ def run_one(job):
                 "total": sum(s["triggers"].values())}
 
 
+def worse(a, b):
+    """The run of a and b with more updates, its errors the larger of the two per figure
+    (--solver both: a point must meet its figures with either integrator)."""
+    if a is None or b is None:
+        return None
+    r = dict(a if a["total"] >= b["total"] else b)
+    r["errors"] = [max(x, y) for x, y in zip(a["errors"], b["errors"])]
+    return r
+
+
 def evaluate(pool, points):
-    jobs = [(scn, p) for p in points for scn in SCENARIOS]
+    jobs = [(scn, p, solver) for p in points for scn in SCENARIOS for solver in SOLVERS]
     res = pool.map(run_one, jobs)
+    n = len(SOLVERS)
     out = []
     for i in range(len(points)):
-        per = dict(zip(SCENARIOS, res[2 * i:2 * i + 2]))
+        runs = res[2 * n * i:2 * n * (i + 1)]
+        per = {s: functools.reduce(worse, runs[n * k:n * (k + 1)]) for k, s in enumerate(SCENARIOS)}
         if any(v is None for v in per.values()):
             out.append((math.inf, math.inf, per))
             continue
@@ -215,6 +259,14 @@ def perturb_point(rng, p, keys, width, max_changes, sigma_steps):
             q["xi"]["wpqr".index(k[3]) + 2] *= f
         elif k == "sigma":
             q["sigma"] = min(0.2, max(0.0, q["sigma"] + rng.choice(sigma_steps)))
+        elif "@" in k:
+            # One axis of a rate: k = "Kl_r@q" (p, q or r) or "Ks_t@w" (u, v or w).
+            name, axis = k.split("@")
+            v = q[name] if isinstance(q[name], list) else [q[name]] * 3
+            v[("uvw" if name.endswith("_t") else "pqr").index(axis)] *= f
+            q[name] = v
+        elif k == "coupling":
+            q["coupling"] = "commanded" if q.get("coupling", "measured") == "measured" else "measured"
         elif k == "policy":
             pol = q.setdefault("policy", {})
             kind = rng.choice(["static", "dynamic", "filtered", "confirmed", "confirmed"])
@@ -227,7 +279,7 @@ def perturb_point(rng, p, keys, width, max_changes, sigma_steps):
             elif kind == "confirmed":
                 pol["confirm_samples"] = rng.choice([2, 2, 3])
         else:
-            q[k] *= f
+            q[k] = times(q[k], f)
     return q
 
 
@@ -247,7 +299,7 @@ def search(args):
         p["xi"] = [log_uniform(3, 25)] * 2 + [log_uniform(2, 25)] + [log_uniform(0.5, 5)] * 3
         return p
 
-    keys = list(RATES) + ["xi_uv", "xi_w", "xi_p", "xi_q", "xi_r", "sigma"]
+    keys = list(RATES) + ["xi_uv", "xi_w", "xi_p", "xi_q", "xi_r", "sigma", "coupling"]
 
     def perturb(p):
         return perturb_point(rng, p, keys, 0.25, 3, [-0.01, 0.01, 0.02])
@@ -296,12 +348,13 @@ def run_mc(scn, p, runs, seed):
 def robust_cost(nominal, mc, args):
     """The objective of `robust`: the larger of the two scenarios' EDLISMC median updates
     (fraction of 6000) under Monte-Carlo, plus penalties: EDLISMC's success more than
-    --gap below DLISMC's, DLISMC's success below --floor, a nominal total above
-    --nominal-max, a nominal claim missed at --margin."""
+    --gap below DLISMC's, DLISMC's success below --floor, a median above --median-max, a
+    nominal total above --nominal-max, a nominal claim missed at --margin."""
     worst, total, per = nominal
     if math.isinf(worst) or any(m is None for m in mc.values()):
         return math.inf
     c = max(m["median"] for m in mc.values()) / 6000
+    c += 10 * max(0.0, c - args.median_max)
     for m in mc.values():
         c += 5 * max(0.0, m["dlismc"] - m["edlismc"] - args.gap)
         c += 2 * max(0.0, args.floor - m["dlismc"])
@@ -332,7 +385,8 @@ def robust(args):
     rng = random.Random(args.seed)
     start = json.load(open(args.start)) if args.start else library_defaults()
     keys = list(RATES) + ["xi_uv", "xi_w", "xi_p", "xi_q", "xi_r", "xi_t", "xi_rot", "sigma",
-                          "policy"]
+                          "policy", "coupling"] + \
+        [f"{name}@{axis}" for name in RATES for axis in ("pqr" if name.endswith("_r") else "uvw")]
 
     def perturb(p, width):
         return perturb_point(rng, p, keys, width, 4, [-0.02, -0.01, 0.01, 0.02])
@@ -404,7 +458,7 @@ def tradeoff(args):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
-    ap.add_argument("--solver", choices=["fast", "scenario"], default="fast",
+    ap.add_argument("--solver", choices=["fast", "scenario", "both"], default="fast",
                     help="plant integrator of the runs (uuvsim run --solver)")
     sub = ap.add_subparsers(dest="cmd", required=True)
     a = sub.add_parser("show")
@@ -428,6 +482,8 @@ def main():
     a.add_argument("--mc-seed", type=int, default=1)
     a.add_argument("--gap", type=float, default=0.02, help="allowed success gap to DLISMC")
     a.add_argument("--floor", type=float, default=0.88, help="DLISMC success wanted at least")
+    a.add_argument("--median-max", type=float, default=1.0,
+                   help="Monte-Carlo median updates (fraction) above which the cost rises 10x faster")
     a.add_argument("--nominal-max", type=float, default=0.095, help="nominal updates (fraction)")
     a.add_argument("--nominal-weight", type=float, default=2.0,
                    help="cost per unit fraction of nominal updates above --nominal-max")
@@ -436,8 +492,8 @@ def main():
     a.add_argument("--out")
     sub.add_parser("defaults")
     args = ap.parse_args()
-    global SOLVER
-    SOLVER = args.solver
+    global SOLVERS
+    SOLVERS = ("fast", "scenario") if args.solver == "both" else (args.solver,)
     if not os.path.exists(SIM):
         sys.exit(f"uuvsim not found at {SIM} (build the release preset or set UUVSIM)")
     if args.cmd == "defaults":
