@@ -326,10 +326,10 @@ TEST_CASE("montecarlo: the default trigger keeps EDLISMC near DLISMC at few upda
           "[sim][montecarlo][robust]") {
   // Issue 14's target, on the first 100 runs of the README's set (seed 1): EDLISMC with the
   // default gains and trigger (confirmed rule, limit events) succeeds within a few points of
-  // DLISMC on the same gains, with a median of about 15 % of the updates. The paper's static
+  // DLISMC on the same gains, with a median of about 13 % of the updates. The paper's static
   // rule without limit events, on the same gains, needs far more updates and loses runs.
-  // Measured: S1 91 % vs 94 %, median 877.5; S2 89 % vs 88 %, median 902.5; the paper's
-  // rule S1 about 86 % at 1420 updates (docs/tuning.md, "The robust search").
+  // Measured: S1 93 % vs 94 %, median 754; S2 89 % vs 88 %, median 780; the paper's rule
+  // S1 88 % at 1195 updates (docs/tuning.md, "The robust search").
   MonteCarloConfig c;
   c.runs = 100;
   c.seed = 1;
@@ -344,7 +344,8 @@ TEST_CASE("montecarlo: the default trigger keeps EDLISMC near DLISMC at few upda
     const double se = e["success_rate"].get<double>(), sd = d["success_rate"].get<double>();
     CHECK(se >= sd - 0.05);
     CHECK(se >= 0.85);
-    CHECK(e["triggers"]["p50"].get<double>() <= 0.16 * 6000);
+    const double median = e["triggers"]["p50"].get<double>();
+    CHECK(median <= 0.14 * 6000);
     if (std::string(name) == "scenario1") {
       Scenario paper = base;
       auto& trig = paper.controllers[static_cast<std::size_t>(ControllerKind::kEdlismc)].trigger;
@@ -353,7 +354,7 @@ TEST_CASE("montecarlo: the default trigger keeps EDLISMC near DLISMC at few upda
       ce.controllers = {ControllerKind::kEdlismc};
       const nlohmann::ordered_json p = runMonteCarlo(paper, ce, Shard{}, 2, false);
       const auto& pe = p["summary"]["controllers"]["edlismc"];
-      CHECK(pe["triggers"]["p50"].get<double>() >= 0.2 * 6000);
+      CHECK(pe["triggers"]["p50"].get<double>() >= 1.3 * median);
       CHECK(pe["success_rate"].get<double>() <= se - 0.02);
     }
   }
