@@ -22,6 +22,8 @@ robust search's steps change one axis at a time ("Kl_r@q") as well as the whole 
 Usage:
     scripts/tune.py show POINT.json            evaluate one point on both scenarios
     scripts/tune.py search --seed S --random N --local M [--margin 0.8] [--out BEST.json]
+        scripts/tune.py robust [--start POINT.json] [--iterations N] [--mc-runs R] ...
+                                               gains and trigger against the Monte-Carlo set
     scripts/tune.py tradeoff POINT.json [--doc docs/tuning.md]
                                                xi scaled x0.25 ... x3: triggers vs errors
     scripts/tune.py defaults                   prints the library's default set as a point
@@ -60,8 +62,7 @@ SCENARIOS = ("scenario1", "scenario2")
 # The claims (final_max) come from each scenario file's `claims:` block, which uuvsim copies
 # into summary.json (run_one returns them with the errors, in ERROR_FIGURES order).
 
-# The library's defaultControllerParams(kEdlismc), as a point (keep in step with
-# include/uuvtrack/control/controller_presets.hpp).
+
 def point_from_dump(edlismc):
     """A parameter point from the `controllers.edlismc` section of `uuvsim dump --json`."""
     loc, spd, trig = edlismc["location"], edlismc["speed"], edlismc["trigger"]
@@ -243,8 +244,10 @@ RATES = ("Kl_t", "Kl_r", "el_t", "el_r", "a1l_t", "a1l_r", "Ks_t", "Ks_r", "es_t
 def perturb_point(rng, p, keys, width, max_changes, sigma_steps):
     """A copy of point p with 1..max_changes of `keys` changed: a rate or an xi group
     (xi_uv: surge and sway; xi_w ... xi_r: one channel; xi_t / xi_rot: all translational /
-    rotational) times exp(N(0, width)); sigma moved by one of sigma_steps (within [0, 0.2]);
-    "policy": a rule drawn with its parameter."""
+        rotational) times exp(N(0, width)); "Kl_r@q": one axis of a rate (the rate becomes a
+    list of three); sigma moved by one of sigma_steps (within [0, 0.2]; sigma_r is not
+    moved); "coupling": the other coupling option; "policy": a rule drawn with its
+    parameter."""
     q = json.loads(json.dumps(p))
     for _ in range(rng.randint(1, max_changes)):
         k = rng.choice(keys)
@@ -459,7 +462,8 @@ def tradeoff(args):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     ap.add_argument("--solver", choices=["fast", "scenario", "both"], default="fast",
-                    help="plant integrator of the runs (uuvsim run --solver)")
+                    help="plant integrator of the nominal runs (uuvsim run --solver; both: the worse "
+                         "of the two; the Monte-Carlo runs always use uuvsim montecarlo's)")
     sub = ap.add_subparsers(dest="cmd", required=True)
     a = sub.add_parser("show")
     a.add_argument("point", nargs="?")
@@ -483,7 +487,7 @@ def main():
     a.add_argument("--gap", type=float, default=0.02, help="allowed success gap to DLISMC")
     a.add_argument("--floor", type=float, default=0.88, help="DLISMC success wanted at least")
     a.add_argument("--median-max", type=float, default=1.0,
-                   help="Monte-Carlo median updates (fraction) above which the cost rises 10x faster")
+                   help="Monte-Carlo median updates (fraction) above which the excess counts 11 times")
     a.add_argument("--nominal-max", type=float, default=0.095, help="nominal updates (fraction)")
     a.add_argument("--nominal-weight", type=float, default=2.0,
                    help="cost per unit fraction of nominal updates above --nominal-max")

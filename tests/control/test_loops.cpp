@@ -36,7 +36,8 @@ Reference<S> scenario1(S t) {
 
 template <class S>
 ControllerParams<S> testParams(ControllerKind kind) {
-  // Explicit gains (not the defaults): the same numbers as the defaults today, written out.
+  // Explicit gains, not the defaults, so that these unit tests do not move when the defaults
+  // are retuned (docs/tuning.md).
   ControllerParams<S> p;
   p.kind = kind;
   p.ismc.location.alpha1 = vec6<S>(1, 1, 1, 5, 5, 5);

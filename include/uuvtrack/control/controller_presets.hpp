@@ -33,7 +33,7 @@ inline Vector6<Scalar> vec6(double translational, double rotational) {
 /// translation K = 0.17, eps = 1.44 (1.35 in heave), layer 0.78 m; roll K = 2.37,
 /// eps = 2.31; pitch and yaw K = 1.66, eps = 1.32-1.33, layers 0.21-0.27 rad. The slower
 /// pitch and yaw loops are what cut the updates: behind the gate the angle loops run a limit
-/// cycle whose period these two rates set (docs/tuning.md, "The nominal updates"). Speed
+/// cycle whose period these two rates set (docs/tuning.md, "What sets the nominal updates"). Speed
 /// loop: translation K = 0.743 1/s, eps = 2.0 1/s, alpha1 = 3.89 (well below the
 /// zero-order-hold limit of about 20 1/s); rotation K = 42.5 1/s, eps = 1.0-1.7 1/s,
 /// alpha1 = 12.8-13.9: the rotational time constant I/d2 = 0.02 s is shorter than the
