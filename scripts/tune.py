@@ -22,7 +22,7 @@ robust search's steps change one axis at a time ("Kl_r@q") as well as the whole 
 Usage:
     scripts/tune.py show POINT.json            evaluate one point on both scenarios
     scripts/tune.py search --seed S --random N --local M [--margin 0.8] [--out BEST.json]
-        scripts/tune.py robust [--start POINT.json] [--iterations N] [--mc-runs R] ...
+    scripts/tune.py robust [--start POINT.json] [--iterations N] [--mc-runs R] ...
                                                gains and trigger against the Monte-Carlo set
     scripts/tune.py tradeoff POINT.json [--doc docs/tuning.md]
                                                xi scaled x0.25 ... x3: triggers vs errors
@@ -97,19 +97,20 @@ def library_defaults():
     return json.loads(_dumped_defaults())
 
 
+def three(x):
+    """A group's value per axis: a list of three as it is, a number for all three."""
+    return list(x) if isinstance(x, list) else [x] * 3
+
+
 def v6(t, r):
     """Six channels from a translational and a rotational value (either may be a list of 3)."""
-    t3 = t if isinstance(t, list) else [t] * 3
-    r3 = r if isinstance(r, list) else [r] * 3
-    return "[" + ", ".join(f"{x:.6g}" for x in t3 + r3) + "]"
+    return "[" + ", ".join(f"{x:.6g}" for x in three(t) + three(r)) + "]"
 
 
 def times(a, b):
     """a * b for numbers or lists of 3 (element-wise, a number broadcast)."""
     if isinstance(a, list) or isinstance(b, list):
-        a3 = a if isinstance(a, list) else [a] * 3
-        b3 = b if isinstance(b, list) else [b] * 3
-        return [x * y for x, y in zip(a3, b3)]
+        return [x * y for x, y in zip(three(a), three(b))]
     return a * b
 
 
@@ -209,9 +210,10 @@ def evaluate(pool, points):
     jobs = [(scn, p, solver) for p in points for scn in SCENARIOS for solver in SOLVERS]
     res = pool.map(run_one, jobs)
     n = len(SOLVERS)
+    per_point = len(SCENARIOS) * n
     out = []
     for i in range(len(points)):
-        runs = res[2 * n * i:2 * n * (i + 1)]
+        runs = res[per_point * i:per_point * (i + 1)]
         per = {s: functools.reduce(worse, runs[n * k:n * (k + 1)]) for k, s in enumerate(SCENARIOS)}
         if any(v is None for v in per.values()):
             out.append((math.inf, math.inf, per))
@@ -244,7 +246,7 @@ RATES = ("Kl_t", "Kl_r", "el_t", "el_r", "a1l_t", "a1l_r", "Ks_t", "Ks_r", "es_t
 def perturb_point(rng, p, keys, width, max_changes, sigma_steps):
     """A copy of point p with 1..max_changes of `keys` changed: a rate or an xi group
     (xi_uv: surge and sway; xi_w ... xi_r: one channel; xi_t / xi_rot: all translational /
-        rotational) times exp(N(0, width)); "Kl_r@q": one axis of a rate (the rate becomes a
+    rotational) times exp(N(0, width)); "Kl_r@q": one axis of a rate (the rate becomes a
     list of three); sigma moved by one of sigma_steps (within [0, 0.2]; sigma_r is not
     moved); "coupling": the other coupling option; "policy": a rule drawn with its
     parameter."""
@@ -265,7 +267,7 @@ def perturb_point(rng, p, keys, width, max_changes, sigma_steps):
         elif "@" in k:
             # One axis of a rate: k = "Kl_r@q" (p, q or r) or "Ks_t@w" (u, v or w).
             name, axis = k.split("@")
-            v = q[name] if isinstance(q[name], list) else [q[name]] * 3
+            v = three(q[name])
             v[("uvw" if name.endswith("_t") else "pqr").index(axis)] *= f
             q[name] = v
         elif k == "coupling":
@@ -356,8 +358,8 @@ def robust_cost(nominal, mc, args):
     worst, total, per = nominal
     if math.isinf(worst) or any(m is None for m in mc.values()):
         return math.inf
-    c = max(m["median"] for m in mc.values()) / 6000
-    c += 10 * max(0.0, c - args.median_max)
+    median = max(m["median"] for m in mc.values()) / 6000
+    c = median + 10 * max(0.0, median - args.median_max)
     for m in mc.values():
         c += 5 * max(0.0, m["dlismc"] - m["edlismc"] - args.gap)
         c += 2 * max(0.0, args.floor - m["dlismc"])
