@@ -27,6 +27,9 @@ Usage:
     scripts/tune.py tradeoff POINT.json [--doc docs/tuning.md]
                                                xi scaled x0.25 ... x3: triggers vs errors
     scripts/tune.py defaults                   prints the library's default set as a point
+    scripts/tune.py spread [POINT.json] [--copies 13] [--step 0.003] [--key Kl_t] [--check]
+                                               nominal totals of copies with one rate moved
+                                               by (1 + j step): mean, sd, range per scenario
     scripts/tune.py --solver scenario ...      the scenario files' CVODE plant instead of the
                                                fast ERK one (uuvsim run --solver fast);
                                                --solver both: the worse of the two
@@ -461,6 +464,51 @@ def tradeoff(args):
             sys.exit(f"tune.py: {e}")
 
 
+def spread_copies(base, key, step, copies):
+    """copies points: base with rate `key` (a number or a list of three) multiplied by
+    1 + j step, j = -(copies // 2) ... copies - 1 - copies // 2 (j = 0 is base itself)."""
+    out = []
+    for j in range(-(copies // 2), copies - copies // 2):
+        q = json.loads(json.dumps(base))
+        f = 1 + j * step
+        q[key] = [x * f for x in q[key]] if isinstance(q[key], list) else q[key] * f
+        out.append(q)
+    return out
+
+
+def spread(args):
+    """The event sequence of the trigger is chaotic: a change of a gain in its third digit
+    moves a scenario's nominal total by several per cent (docs/tuning.md, "The third
+    round"). This reports the totals of --copies points that differ from the point only in
+    rate --key by a factor 1 + j --step: their mean and sample standard deviation per
+    scenario tell a real shift (a mean several sd away) from a lucky point. With --check it
+    exits non-zero unless every copy ran and, at --step 0, every copy gave the same totals
+    (the simulator is deterministic)."""
+    base = json.load(open(args.point)) if args.point else library_defaults()
+    if args.key not in RATES:
+        sys.exit(f"tune.py spread: --key {args.key} is not a rate of a point ({', '.join(RATES)})")
+    if args.copies < 2:
+        sys.exit("tune.py spread: --copies must be at least 2 (a standard deviation needs two)")
+    points = spread_copies(base, args.key, args.step, args.copies)
+    with Pool(2) as pool:
+        res = evaluate(pool, points)
+    failed = [i for i, (w, _, _) in enumerate(res) if math.isinf(w)]
+    if failed:
+        print(f"tune.py spread: {len(failed)} of {len(points)} copies failed", file=sys.stderr)
+        if args.check:
+            sys.exit(1)
+        res = [r for r in res if not math.isinf(r[0])]
+    print(f"{len(res)} copies, {args.key} x (1 + j {args.step:g}); worst error/claim "
+          f"{max(r[0] for r in res):.2f}")
+    for s in SCENARIOS:
+        totals = [r[2][s]["total"] for r in res]
+        print(f"  {s}: mean {statistics.mean(totals):.0f} ({100 * statistics.mean(totals) / 6000:.1f} %), "
+              f"sd {statistics.stdev(totals):.1f}, range {min(totals)}-{max(totals)}; "
+              f"totals {totals}")
+        if args.check and args.step == 0 and len(set(totals)) != 1:
+            sys.exit(f"tune.py spread: identical copies gave different totals on {s}: {totals}")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     ap.add_argument("--solver", choices=["fast", "scenario", "both"], default="fast",
@@ -497,6 +545,13 @@ def main():
     a.add_argument("--start")
     a.add_argument("--out")
     sub.add_parser("defaults")
+    a = sub.add_parser("spread")
+    a.add_argument("point", nargs="?")
+    a.add_argument("--copies", type=int, default=13)
+    a.add_argument("--step", type=float, default=0.003, help="relative step of the rate per copy")
+    a.add_argument("--key", default="Kl_t", help="the rate that is moved (one of RATES)")
+    a.add_argument("--check", action="store_true",
+                   help="exit non-zero when a copy fails, or when --step 0 gives unequal totals")
     args = ap.parse_args()
     global SOLVERS
     SOLVERS = ("fast", "scenario") if args.solver == "both" else (args.solver,)
@@ -512,6 +567,8 @@ def main():
         search(args)
     elif args.cmd == "robust":
         robust(args)
+    elif args.cmd == "spread":
+        spread(args)
     else:
         tradeoff(args)
 

@@ -20,3 +20,16 @@ uuvtrack_add_test(NAME test_sim_firmware
   LABELS sim
   LIBS uuvsim_core)
 target_include_directories(test_sim_firmware PRIVATE ${PROJECT_SOURCE_DIR}/examples/firmware/src)
+
+# scripts/tune.py spread (docs/tuning.md, "The third round"): identical copies of the default
+# point give identical nominal totals on both scenarios (the simulator is deterministic, so
+# a spread of moved copies measures the trigger's chaos, not run-to-run noise), and every
+# copy runs. Standard-library Python only; skipped without an interpreter.
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME tune_spread_deterministic
+    COMMAND ${CMAKE_COMMAND} -E env UUVSIM=$<TARGET_FILE:uuvsim>
+            ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/tune.py --solver both spread
+            --copies 3 --step 0 --check)
+  set_tests_properties(tune_spread_deterministic PROPERTIES LABELS sim TIMEOUT 120)
+endif()
