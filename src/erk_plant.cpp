@@ -15,20 +15,7 @@ namespace uuvtrack::sim {
 
 namespace {
 
-constexpr sunindextype kStates = 12;
-
-std::string flagName(int flag) { return sundials::erkFlagName(flag); }
-
-void check(int flag, const char* what) {
-  if (flag < 0)
-    throw std::runtime_error(std::string("ERKStep set-up: ") + what + " failed: " + flagName(flag));
-}
-
-template <class T>
-T* checkPtr(T* p, const char* what) {
-  if (!p) throw std::runtime_error(std::string("ERKStep set-up: ") + what + " returned NULL");
-  return p;
-}
+constexpr sunindextype kStates = ErkPlant::kStates;
 
 void erkErrHandler(int error_code, const char* module, const char* function, const char* msg,
                    void* user) {
@@ -41,12 +28,6 @@ int erkRhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
   return static_cast<ErkPlant*>(user)->evalRhs(t, NV_DATA_S(y), NV_DATA_S(ydot));
 }
 
-struct ContextDeleter {
-  void operator()(SUNContext ctx) const { SUNContext_Free(&ctx); }
-};
-struct VectorDeleter {
-  void operator()(N_Vector v) const { N_VDestroy(v); }
-};
 struct ErkDeleter {
   void operator()(void* mem) const { ERKStepFree(&mem); }
 };
@@ -108,12 +89,12 @@ double tiled(double h, double span) {
 
 }  // namespace
 
-/// Declared in the order of construction; destroyed in reverse.
+/// Destroyed before the context and the state vector of SundialsPlant.
 struct ErkPlant::Sundials {
-  std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextDeleter> ctx;
-  std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorDeleter> y;
   std::unique_ptr<void, ErkDeleter> mem;
 };
+
+std::string ErkPlant::flagName(int flag) { return sundials::erkFlagName(flag); }
 
 ErkPlant::ErkPlant(const VehicleParams<double>& vehicle, const Disturbance& disturbance,
                    const SolverOptions& options, double cos_theta_min, double thrust_limit)
@@ -122,26 +103,20 @@ ErkPlant::ErkPlant(const VehicleParams<double>& vehicle, const Disturbance& dist
 
 ErkPlant::ErkPlant(const PlantVehicle& vehicle, const Disturbance& disturbance,
                    const SolverOptions& options, double cos_theta_min, double thrust_limit)
-    : rhs_(vehicle, disturbance, cos_theta_min),
-      options_(options),
-      tau_max_(thrust_limit),
+    : SundialsPlant(vehicle, disturbance, options, cos_theta_min, thrust_limit),
       s_(std::make_unique<Sundials>()) {
   if (options_.method != SolverMethod::kErk)
     throw std::invalid_argument("ErkPlant needs solver method erk");
-  SUNContext ctx = nullptr;
-  check(sundials::createContext(&ctx), "SUNContext_Create");
-  s_->ctx.reset(ctx);
-  s_->y.reset(checkPtr(N_VNew_Serial(kStates, ctx), "N_VNew_Serial"));
-  N_VConst(0.0, s_->y.get());
-  check(N_VEnableFusedOps_Serial(s_->y.get(), SUNTRUE), "N_VEnableFusedOps_Serial");
+  SUNContext ctx = context();
+  N_Vector y = stateVector();
   // ERKStep spent most of a step in the serial vector's general loops over 12 values
   // (stage combinations, copies, the error norm): fixed-length forms of those operations
   // (the clones ERKStepCreate makes copy the operation table).
-  s_->y->ops->nvlinearcombination = linearCombination12;
-  s_->y->ops->nvwrmsnorm = wrmsNorm12;
-  s_->y->ops->nvscale = scale12;
+  y->ops->nvlinearcombination = linearCombination12;
+  y->ops->nvwrmsnorm = wrmsNorm12;
+  y->ops->nvscale = scale12;
   rhs_.beginPeriod(0.0, tau_held_);
-  s_->mem.reset(checkPtr(ERKStepCreate(erkRhs, 0.0, s_->y.get(), ctx), "ERKStepCreate"));
+  s_->mem.reset(checkPtr(ERKStepCreate(erkRhs, 0.0, y, ctx), "ERKStepCreate"));
   void* mem = s_->mem.get();
   check(ERKStepSetUserData(mem, this), "ERKStepSetUserData");
   check(sundials::setErkMessageHandler<erkErrHandler>(ctx, mem, this), "error handler");
@@ -158,22 +133,13 @@ ErkPlant::ErkPlant(const PlantVehicle& vehicle, const Disturbance& disturbance,
 
 ErkPlant::~ErkPlant() = default;
 
-void ErkPlant::solverMessage(int error_code, const char* module, const char* function,
-                             const char* msg) {
-  if (error_code < 0)
-    last_error_ = std::string(module ? module : "") + " " + (function ? function : "") + ": " +
-                  (msg ? msg : "");
-  else
-    ++warnings_;
-}
-
 int ErkPlant::evalRhs(double t, const double* y, double* ydot) {
   return rhs_.fast(t, y, ydot, flags_);
 }
 
 Vec12 ErkPlant::derivative(double t, const Vec12& x, const Vector6<double>& tau) const {
   PlantRhs rhs = rhs_;
-  rhs.beginPeriod(t, tau.cwiseMax(-tau_max_).cwiseMin(tau_max_));
+  rhs.beginPeriod(t, clipped(tau));
   Vec12 xd = Vec12::Constant(std::nan(""));
   RhsFlags flags;
   rhs.fast(t, x.data(), xd.data(), flags);
@@ -195,44 +161,26 @@ void ErkPlant::addStats() {
   fails_seen_ = netf;
 }
 
-AdvanceResult ErkPlant::advance(double t0, double t1, const Vector6<double>& tau, Vec12& x) {
-  AdvanceResult res;
-  const Vector6<double> tau_clipped = tau.cwiseMax(-tau_max_).cwiseMin(tau_max_);
-  // A thruster transient changes the force within the period: never resume across one.
-  const bool transient = transient_.apply(rhs_, t0);
-  const bool resume =
-      can_continue_ && t0 == t_end_ && x == x_end_ && tau_clipped == tau_held_ && !transient;
-  can_continue_ = false;
-  tau_held_ = tau_clipped;
-  flags_ = RhsFlags{};
-  last_error_.clear();
-  N_Vector y = s_->y.get();
+IntegrationStep ErkPlant::integrate(double t0, double t1, const Vec12& x, bool resume,
+                                    double& t_reached) {
+  N_Vector y = stateVector();
   void* mem = s_->mem.get();
-  auto fail = [&](int flag, const std::string& what) {
-    res.ok = false;
-    res.flag = flag;
-    res.message = what + " (" + flagName(flag) + ")";
-    return res;
-  };
   // A(tau) and the disturbance's anchor for this period (also when resuming: the anchor
   // changes the disturbance by rounding only).
-  rhs_.beginPeriod(0.5 * (t0 + t1), tau_clipped);
+  rhs_.beginPeriod(0.5 * (t0 + t1), tau_held_);
   int flag = 0;
-  if (resume) {
-    ++continuations_;
-  } else {
-    ++reinits_;
-    Eigen::Map<Vec12>(NV_DATA_S(y)) = x;
+  if (!resume) {
+    Eigen::Map<Vec12>{stateData()} = x;
     flag = ERKStepReset(mem, t0, y);
-    if (flag < 0) return fail(flag, "ERKStepReset");
+    if (flag < 0) return {flag, "ERKStepReset"};
     init_step_ = tiled(h_natural_, t1 - t0);
     if (h_natural_ > 0) {
       flag = ERKStepSetInitStep(mem, init_step_);
-      if (flag < 0) return fail(flag, "ERKStepSetInitStep");
+      if (flag < 0) return {flag, "ERKStepSetInitStep"};
     }
   }
   flag = ERKStepSetStopTime(mem, t1);
-  if (flag < 0) return fail(flag, "ERKStepSetStopTime");
+  if (flag < 0) return {flag, "ERKStepSetStopTime"};
   sunrealtype tret = t0;
   const double t_done = t1 - 1e-12 * std::max(1.0, std::abs(t1));
   double h_cur = 0;
@@ -247,28 +195,16 @@ AdvanceResult ErkPlant::advance(double t0, double t1, const Vector6<double>& tau
   }
   if (flag >= 0 && !inner_step && h_cur > 0) h_natural_ = std::max(h_natural_, h_cur);
   addStats();
+  t_reached = tret;
 
   if (flag < 0) {
     sunrealtype tcur = t0;
     ERKStepGetCurrentTime(mem, &tcur);
     h_natural_ = 0;  // estimate afresh after a failure
-    return fail(flag,
-                integrationFailure("ERKStepEvolve", flags_, rhs_.cosThetaMin(), tcur, last_error_));
+    return {flag,
+            integrationFailure("ERKStepEvolve", flags_, rhs_.cosThetaMin(), tcur, last_error_)};
   }
-  if (std::abs(tret - t1) > 1e-12 * std::max(1.0, std::abs(t1)))
-    return fail(flag,
-                "ERKStep returned at t = " + std::to_string(tret) + " instead of the stop time");
-  x = Eigen::Map<const Vec12>(NV_DATA_S(y));
-  if (!x.allFinite()) {
-    res.ok = false;
-    res.flag = flag;
-    res.message = "non-finite state at t = " + std::to_string(t1) + " s";
-    return res;
-  }
-  can_continue_ = true;
-  t_end_ = t1;
-  x_end_ = x;
-  return res;
+  return {flag, {}};
 }
 
 }  // namespace uuvtrack::sim

@@ -17,26 +17,6 @@ namespace uuvtrack::sim {
 
 namespace {
 
-constexpr sunindextype kStates = 12;
-
-std::string flagName(int flag) {
-  char* name = CVodeGetReturnFlagName(flag);  // malloc'ed by SUNDIALS
-  std::string s = name ? name : ("flag " + std::to_string(flag));
-  std::free(name);
-  return s;
-}
-
-void check(int flag, const char* what) {
-  if (flag < 0)
-    throw std::runtime_error(std::string("CVODE set-up: ") + what + " failed: " + flagName(flag));
-}
-
-template <class T>
-T* checkPtr(T* p, const char* what) {
-  if (!p) throw std::runtime_error(std::string("CVODE set-up: ") + what + " returned NULL");
-  return p;
-}
-
 /// CVODE's messages go to the plant (the last error is added to the failure message)
 /// instead of stderr: a failed Monte-Carlo run must not flood the terminal.
 void cvodeErrHandler(int error_code, const char* module, const char* function, const char* msg,
@@ -49,12 +29,6 @@ int cvodeRhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
                                                  N_VGetArrayPointer(ydot));
 }
 
-struct ContextDeleter {
-  void operator()(SUNContext ctx) const { SUNContext_Free(&ctx); }
-};
-struct VectorDeleter {
-  void operator()(N_Vector v) const { N_VDestroy(v); }
-};
 struct CvodeDeleter {
   void operator()(void* mem) const { CVodeFree(&mem); }
 };
@@ -70,11 +44,16 @@ struct NonlinSolDeleter {
 
 }  // namespace
 
-/// Declared in the order of construction; destroyed in reverse (solver memory before the
-/// objects it references, the context last).
+std::string CvodePlant::flagName(int flag) {
+  char* name = CVodeGetReturnFlagName(flag);  // malloc'ed by SUNDIALS
+  std::string s = name ? name : ("flag " + std::to_string(flag));
+  std::free(name);
+  return s;
+}
+
+/// Declared in the order of construction; destroyed in reverse, and before the context and
+/// the state vector of SundialsPlant (solver memory before the objects it references).
 struct CvodePlant::Sundials {
-  std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextDeleter> ctx;
-  std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorDeleter> y;
   std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatrixDeleter> A;
   std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, LinSolDeleter> ls;
   std::unique_ptr<std::remove_pointer_t<SUNNonlinearSolver>, NonlinSolDeleter> nls;
@@ -88,48 +67,31 @@ CvodePlant::CvodePlant(const VehicleParams<double>& vehicle, const Disturbance& 
 
 CvodePlant::CvodePlant(const PlantVehicle& vehicle, const Disturbance& disturbance,
                        const SolverOptions& options, double cos_theta_min, double thrust_limit)
-    : rhs_(vehicle, disturbance, cos_theta_min),
-      options_(options),
-      cos_theta_min_(cos_theta_min),
-      tau_max_(thrust_limit),
+    : SundialsPlant(vehicle, disturbance, options, cos_theta_min, thrust_limit),
       s_(std::make_unique<Sundials>()) {
   if (options_.method == SolverMethod::kErk)
     throw std::invalid_argument("CvodePlant: solver method erk is ErkPlant's");
-  SUNContext ctx = nullptr;
-  check(sundials::createContext(&ctx), "SUNContext_Create");
-  s_->ctx.reset(ctx);
-  s_->y.reset(checkPtr(N_VNew_Serial(kStates, ctx), "N_VNew_Serial"));
-  N_VConst(0.0, s_->y.get());
-  check(N_VEnableFusedOps_Serial(s_->y.get(), SUNTRUE), "N_VEnableFusedOps_Serial");
+  SUNContext ctx = context();
+  N_Vector y = stateVector();
   const int lmm = options_.method == SolverMethod::kBdf ? CV_BDF : CV_ADAMS;
   s_->mem.reset(checkPtr(CVodeCreate(lmm, ctx), "CVodeCreate"));
   void* mem = s_->mem.get();
-  check(CVodeInit(mem, cvodeRhs, 0.0, s_->y.get()), "CVodeInit");
+  check(CVodeInit(mem, cvodeRhs, 0.0, y), "CVodeInit");
   check(CVodeSetUserData(mem, this), "CVodeSetUserData");
   check(sundials::setMessageHandler<cvodeErrHandler>(ctx, mem, this), "error handler");
   check(CVodeSStolerances(mem, options_.rtol, options_.atol), "CVodeSStolerances");
   check(CVodeSetMaxNumSteps(mem, options_.max_steps), "CVodeSetMaxNumSteps");
   if (options_.method == SolverMethod::kBdf) {
     s_->A.reset(checkPtr(SUNDenseMatrix(kStates, kStates, ctx), "SUNDenseMatrix"));
-    s_->ls.reset(checkPtr(SUNLinSol_Dense(s_->y.get(), s_->A.get(), ctx), "SUNLinSol_Dense"));
+    s_->ls.reset(checkPtr(SUNLinSol_Dense(y, s_->A.get(), ctx), "SUNLinSol_Dense"));
     check(CVodeSetLinearSolver(mem, s_->ls.get(), s_->A.get()), "CVodeSetLinearSolver");
   } else {
-    s_->nls.reset(
-        checkPtr(SUNNonlinSol_FixedPoint(s_->y.get(), 0, ctx), "SUNNonlinSol_FixedPoint"));
+    s_->nls.reset(checkPtr(SUNNonlinSol_FixedPoint(y, 0, ctx), "SUNNonlinSol_FixedPoint"));
     check(CVodeSetNonlinearSolver(mem, s_->nls.get()), "CVodeSetNonlinearSolver");
   }
 }
 
 CvodePlant::~CvodePlant() = default;
-
-void CvodePlant::solverMessage(int error_code, const char* module, const char* function,
-                               const char* msg) {
-  if (error_code < 0)
-    last_error_ = std::string(module ? module : "") + " " + (function ? function : "") + ": " +
-                  (msg ? msg : "");
-  else
-    ++warnings_;
-}
 
 int CvodePlant::evalRhs(double t, const double* y, double* ydot) {
   return rhs_.exact(t, y, ydot, tau_held_, flags_);
@@ -138,7 +100,7 @@ int CvodePlant::evalRhs(double t, const double* y, double* ydot) {
 Vec12 CvodePlant::derivative(double t, const Vec12& x, const Vector6<double>& tau) const {
   Vec12 xd = Vec12::Constant(std::nan(""));
   RhsFlags flags;
-  rhs_.exact(t, x.data(), xd.data(), tau.cwiseMax(-tau_max_).cwiseMin(tau_max_), flags);
+  rhs_.exact(t, x.data(), xd.data(), clipped(tau), flags);
   return xd;
 }
 
@@ -147,7 +109,7 @@ void CvodePlant::setRestartOptions(const RestartOptions& r) {
   if (r.max_order > 0) check(CVodeSetMaxOrd(s_->mem.get(), r.max_order), "CVodeSetMaxOrd");
   restart_ = r;
   restart_.max_order = r.max_order > 0 ? r.max_order : restart_.max_order;
-  can_continue_ = false;  // the new order takes effect cleanly at the next re-init
+  forgetEnd();  // the new order takes effect cleanly at the next re-init
 }
 
 void CvodePlant::addStats() {
@@ -185,46 +147,26 @@ void CvodePlant::addStats() {
   since_init_ = now;
 }
 
-AdvanceResult CvodePlant::advance(double t0, double t1, const Vector6<double>& tau, Vec12& x) {
-  AdvanceResult res;
-  // The actuators cannot exceed their limit, whatever the controller sends.
-  const Vector6<double> tau_clipped = tau.cwiseMax(-tau_max_).cwiseMin(tau_max_);
-  // No discontinuity at t0 (same thrust, same state, same time as where CVODE stopped):
-  // continuing keeps CVODE's order and step size instead of restarting at order 1.
-  // A thruster transient changes the force within the period: never resume across one.
-  const bool transient = transient_.apply(rhs_, t0);
-  const bool resume = restart_.skip_unchanged && can_continue_ && t0 == t_end_ && x == x_end_ &&
-                      tau_clipped == tau_held_ && !transient;
-  can_continue_ = false;
-  tau_held_ = tau_clipped;
-  flags_ = RhsFlags{};
-  last_error_.clear();
-  N_Vector y = s_->y.get();
+IntegrationStep CvodePlant::integrate(double t0, double t1, const Vec12& x, bool resume,
+                                      double& t_reached) {
+  N_Vector y = stateVector();
   void* mem = s_->mem.get();
-  auto fail = [&](int flag, const std::string& what) {
-    res.ok = false;
-    res.flag = flag;
-    res.message = what + " (" + flagName(flag) + ")";
-    return res;
-  };
   int flag = 0;
-  if (resume) {
-    ++continuations_;
-  } else {
-    ++reinits_;
-    Eigen::Map<Vec12>(N_VGetArrayPointer(y)) = x;
+  if (!resume) {
+    Eigen::Map<Vec12>{stateData()} = x;
     flag = CVodeReInit(mem, t0, y);
-    if (flag < 0) return fail(flag, "CVodeReInit");
+    if (flag < 0) return {flag, "CVodeReInit"};
     since_init_ = SolverStats{};
     // CVODE's own first-step estimate costs RHS evaluations at every sample; the step it
     // chose at the previous re-init fits the next one (same dynamics, same tolerances).
     flag = CVodeSetInitStep(mem, restart_.reuse_init_step ? init_step_ : 0.0);
-    if (flag < 0) return fail(flag, "CVodeSetInitStep");
+    if (flag < 0) return {flag, "CVodeSetInitStep"};
   }
   flag = CVodeSetStopTime(mem, t1);
-  if (flag < 0) return fail(flag, "CVodeSetStopTime");
+  if (flag < 0) return {flag, "CVodeSetStopTime"};
   sunrealtype tret = t0;
   flag = CVode(mem, t1, y, &tret, CV_NORMAL);
+  t_reached = tret;
 
   // Statistics of this interval, also after a failure.
   addStats();
@@ -233,26 +175,12 @@ AdvanceResult CvodePlant::advance(double t0, double t1, const Vector6<double>& t
     if (CVodeGetActualInitStep(mem, &h0) == CV_SUCCESS && std::isfinite(h0) && h0 > 0)
       init_step_ = h0;
   }
-
   if (flag < 0) {
     sunrealtype tcur = t0;
     CVodeGetCurrentTime(mem, &tcur);
-    return fail(flag, integrationFailure("CVode", flags_, cos_theta_min_, tcur, last_error_));
+    return {flag, integrationFailure("CVode", flags_, rhs_.cosThetaMin(), tcur, last_error_)};
   }
-  if (std::abs(tret - t1) > 1e-12 * std::max(1.0, std::abs(t1)))
-    return fail(flag,
-                "CVode returned at t = " + std::to_string(tret) + " instead of the stop time");
-  x = Eigen::Map<const Vec12>(N_VGetArrayPointer(y));
-  if (!x.allFinite()) {
-    res.ok = false;
-    res.flag = flag;
-    res.message = "non-finite state at t = " + std::to_string(t1) + " s";
-    return res;
-  }
-  can_continue_ = true;
-  t_end_ = t1;
-  x_end_ = x;
-  return res;
+  return {flag, {}};
 }
 
 }  // namespace uuvtrack::sim
