@@ -7,10 +7,12 @@
 #           with the compile database of the asan build
 #   format  clang-format 14 --dry-run --Werror over every tracked C++ file (.clang-format)
 #   fuzz    libFuzzer on the scenario reader (tests/fuzz/), bounded to FUZZ_SECONDS (60)
+#   py      pyflakes over every tracked Python file (unused imports and names, undefined
+#           names, shadowed definitions)
 #
 #   scripts/ci-gates.sh                 all gates
 #   scripts/ci-gates.sh tidy format     only these
-# Environment: JOBS (2), FUZZ_SECONDS (60), CLANG_TIDY, CLANG_FORMAT, CLANGXX.
+# Environment: JOBS (2), FUZZ_SECONDS (60), CLANG_TIDY, CLANG_FORMAT, CLANGXX, PYTHON.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
@@ -20,9 +22,12 @@ fuzz_seconds=${FUZZ_SECONDS:-60}
 clang_tidy=${CLANG_TIDY:-clang-tidy-14}
 clang_format=${CLANG_FORMAT:-clang-format-14}
 clangxx=${CLANGXX:-clang++-14}
+# Debian's interpreter, where apt-get puts python3-pyflakes (a python3 earlier on PATH may
+# be another installation without it).
+python=${PYTHON:-/usr/bin/python3}
 
 gates=("$@")
-[ ${#gates[@]} -eq 0 ] && gates=(asan tidy format fuzz)
+[ ${#gates[@]} -eq 0 ] && gates=(asan tidy format fuzz py)
 
 declare -A status
 log() { printf '\n===== %s\n' "$*"; }
@@ -57,6 +62,13 @@ gate_format() {
     xargs "$clang_format" --dry-run --Werror
 }
 
+gate_py() {
+  log "py: pyflakes over the tracked Python files"
+  # shellcheck disable=SC2046
+  git ls-files --cached --others --exclude-standard -- '*.py' ':!:build/**' |
+    xargs "$python" -m pyflakes
+}
+
 gate_fuzz() {
   log "fuzz: libFuzzer on parseScenario for $fuzz_seconds s"
   local dir=build/fuzz
@@ -82,8 +94,8 @@ gate_fuzz() {
 failed=0
 for g in "${gates[@]}"; do
   case "$g" in
-    asan | tidy | format | fuzz) ;;
-    *) echo "ci-gates: unknown gate '$g' (asan tidy format fuzz)" >&2; exit 2 ;;
+    asan | tidy | format | fuzz | py) ;;
+    *) echo "ci-gates: unknown gate '$g' (asan tidy format fuzz py)" >&2; exit 2 ;;
   esac
   start=$SECONDS
   if "gate_$g"; then status[$g]="pass"; else status[$g]="FAIL"; failed=1; fi

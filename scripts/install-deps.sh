@@ -32,6 +32,7 @@ packages=(
   # scripts/ci-gates.sh: sanitizers need nothing more than g++; these are the other gates
   clang-tidy-14 clang-format-14   # static analysis and the format gate
   clang-14 libclang-rt-14-dev     # libFuzzer (clang++ -fsanitize=fuzzer,address,undefined)
+  python3-pyflakes                # the Python gate (every tracked .py file)
 )
 
 # The firmware lane (examples/firmware/, scripts/firmware-ci.sh). Deliberately NOT the

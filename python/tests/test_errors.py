@@ -1,5 +1,4 @@
 """Bad parameters and bad scenarios raise exceptions that name the field."""
-import pathlib
 import subprocess
 
 import pytest

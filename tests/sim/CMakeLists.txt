@@ -24,12 +24,18 @@ target_include_directories(test_sim_firmware PRIVATE ${PROJECT_SOURCE_DIR}/examp
 # scripts/tune.py spread (docs/tuning.md, "The third round"): identical copies of the default
 # point give identical nominal totals on both scenarios (the simulator is deterministic, so
 # a spread of moved copies measures the trigger's chaos, not run-to-run noise), and every
-# copy runs. Standard-library Python only; skipped without an interpreter.
-find_package(Python3 COMPONENTS Interpreter QUIET)
-if(Python3_Interpreter_FOUND)
+# copy runs. Standard-library Python only; skipped without an interpreter. find_program, not
+# find_package(Python3): python/CMakeLists.txt chooses the module's interpreter later and
+# must not find one already chosen here.
+if(EXISTS /usr/bin/python3)
+  set(_uuvtrack_tune_python /usr/bin/python3)
+else()
+  find_program(_uuvtrack_tune_python NAMES python3 NO_CACHE)
+endif()
+if(_uuvtrack_tune_python)
   add_test(NAME tune_spread_deterministic
     COMMAND ${CMAKE_COMMAND} -E env UUVSIM=$<TARGET_FILE:uuvsim>
-            ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/tune.py --solver both spread
+            ${_uuvtrack_tune_python} ${PROJECT_SOURCE_DIR}/scripts/tune.py --solver both spread
             --copies 3 --step 0 --check)
   set_tests_properties(tune_spread_deterministic PROPERTIES LABELS sim TIMEOUT 120)
 endif()
