@@ -7,8 +7,8 @@
 #           with the compile database of the asan build
 #   format  clang-format 14 --dry-run --Werror over every tracked C++ file (.clang-format)
 #   fuzz    libFuzzer on the scenario reader (tests/fuzz/), bounded to FUZZ_SECONDS (60)
-#   py      pyflakes over every tracked Python file (unused imports and names, undefined
-#           names, shadowed definitions)
+#   py      pyflakes over the Python files git tracks or does not ignore (unused imports
+#           and names, undefined names, shadowed definitions)
 #
 #   scripts/ci-gates.sh                 all gates
 #   scripts/ci-gates.sh tidy format     only these
@@ -63,10 +63,9 @@ gate_format() {
 }
 
 gate_py() {
-  log "py: pyflakes over the tracked Python files"
-  # shellcheck disable=SC2046
-  git ls-files --cached --others --exclude-standard -- '*.py' ':!:build/**' |
-    xargs "$python" -m pyflakes
+  log "py: pyflakes over the Python files (tracked, and untracked ones not ignored)"
+  git ls-files -z --cached --others --exclude-standard -- '*.py' ':!:build/**' |
+    xargs -0 -r "$python" -m pyflakes
 }
 
 gate_fuzz() {

@@ -476,37 +476,73 @@ def spread_copies(base, key, step, copies):
     return out
 
 
+def copies_count(text):
+    """--copies: an integer of at least 2 (a standard deviation needs two copies)."""
+    try:
+        n = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"'{text}' is not an integer") from None
+    if n < 2:
+        raise argparse.ArgumentTypeError(f"{n} is below 2 (a standard deviation needs two copies)")
+    return n
+
+
 def spread(args):
     """The event sequence of the trigger is chaotic: a change of a gain in its third digit
     moves a scenario's nominal total by several per cent (docs/tuning.md, "The third
     round"). This reports the totals of --copies points that differ from the point only in
-    rate --key by a factor 1 + j --step: their mean and sample standard deviation per
-    scenario tell a real shift (a mean several sd away) from a lucky point. With --check it
-    exits non-zero unless every copy ran and, at --step 0, every copy gave the same totals
-    (the simulator is deterministic)."""
+    rate --key by a factor 1 + j --step, per scenario: their mean, the sample standard
+    deviation of one copy (how far a single point may land from the mean), the standard
+    error of the mean (sd / sqrt(copies): two spreads' means differ for real when they are
+    several of these apart), the range, and the mean updates per channel. With --check it
+    exits non-zero unless every copy ran and, at --step 0, every copy gave the same
+    triggers and errors with each integrator of --solver (the simulator is deterministic)."""
+    global SOLVERS
     base = json.load(open(args.point)) if args.point else library_defaults()
-    if args.key not in RATES:
-        sys.exit(f"tune.py spread: --key {args.key} is not a rate of a point ({', '.join(RATES)})")
-    if args.copies < 2:
-        sys.exit("tune.py spread: --copies must be at least 2 (a standard deviation needs two)")
+    half = args.copies // 2
+    if args.step != 0 and abs(args.step) < 1e-5:
+        sys.exit("tune.py spread: --step must be 0 or at least 1e-5 in size (the scenario copies "
+                 "carry six significant digits)")
+    if half * abs(args.step) >= 1:
+        sys.exit(f"tune.py spread: --copies {args.copies} with --step {args.step:g} makes a "
+                 f"factor 1 + j step <= 0")
     points = spread_copies(base, args.key, args.step, args.copies)
+    solvers = SOLVERS
     with Pool(2) as pool:
+        if args.check and args.step == 0:
+            # Each integrator alone: evaluate()'s worse-of-two could hide a difference in one.
+            for solver in solvers:
+                SOLVERS = (solver,)
+                for i, (_, _, per) in enumerate(evaluate(pool, points)):
+                    if any(v is None for v in per.values()):
+                        sys.exit(f"tune.py spread: copy {i} failed with --solver {solver}")
+                    if i == 0:
+                        first = per
+                    elif per != first:
+                        sys.exit(f"tune.py spread: identical copies 0 and {i} differ with "
+                                 f"--solver {solver}: {first} against {per}")
+            SOLVERS = solvers
         res = evaluate(pool, points)
-    failed = [i for i, (w, _, _) in enumerate(res) if math.isinf(w)]
-    if failed:
-        print(f"tune.py spread: {len(failed)} of {len(points)} copies failed", file=sys.stderr)
-        if args.check:
+    ok = [r for r in res if not math.isinf(r[0])]
+    if len(ok) < len(res):
+        print(f"tune.py spread: {len(res) - len(ok)} of {len(res)} copies failed", file=sys.stderr)
+        if args.check or not ok:
             sys.exit(1)
-        res = [r for r in res if not math.isinf(r[0])]
-    print(f"{len(res)} copies, {args.key} x (1 + j {args.step:g}); worst error/claim "
-          f"{max(r[0] for r in res):.2f}")
+    print(f"{len(ok)} copies, {args.key} x (1 + j {args.step:g}); worst error/claim "
+          f"{max(r[0] for r in ok):.2f}")
     for s in SCENARIOS:
-        totals = [r[2][s]["total"] for r in res]
-        print(f"  {s}: mean {statistics.mean(totals):.0f} ({100 * statistics.mean(totals) / 6000:.1f} %), "
-              f"sd {statistics.stdev(totals):.1f}, range {min(totals)}-{max(totals)}; "
-              f"totals {totals}")
-        if args.check and args.step == 0 and len(set(totals)) != 1:
-            sys.exit(f"tune.py spread: identical copies gave different totals on {s}: {totals}")
+        totals = [r[2][s]["total"] for r in ok]
+        mean = statistics.mean(totals)
+        if len(totals) > 1:
+            sd = statistics.stdev(totals)
+            dev = f"sd {sd:.1f}, standard error {sd / math.sqrt(len(totals)):.1f}"
+        else:
+            dev = "sd - (one copy)"
+        channels = list(ok[0][2][s]["triggers"])
+        per_channel = " ".join(f"{c} {statistics.mean(r[2][s]['triggers'][c] for r in ok):.0f}"
+                               for c in channels)
+        print(f"  {s}: mean {mean:.0f} ({100 * mean / 6000:.1f} %), {dev}, range "
+              f"{min(totals)}-{max(totals)}; per channel {per_channel}; totals {totals}")
 
 
 def main():
@@ -547,11 +583,13 @@ def main():
     sub.add_parser("defaults")
     a = sub.add_parser("spread")
     a.add_argument("point", nargs="?")
-    a.add_argument("--copies", type=int, default=13)
+    a.add_argument("--copies", type=copies_count, default=13,
+                   help="how many copies (j = -(copies // 2) ... copies - 1 - copies // 2)")
     a.add_argument("--step", type=float, default=0.003, help="relative step of the rate per copy")
-    a.add_argument("--key", default="Kl_t", help="the rate that is moved (one of RATES)")
+    a.add_argument("--key", default="Kl_t", choices=RATES, help="the rate that is moved")
     a.add_argument("--check", action="store_true",
-                   help="exit non-zero when a copy fails, or when --step 0 gives unequal totals")
+                   help="exit non-zero when a copy fails, or when --step 0 gives copies that "
+                        "differ (each integrator of --solver alone)")
     args = ap.parse_args()
     global SOLVERS
     SOLVERS = ("fast", "scenario") if args.solver == "both" else (args.solver,)

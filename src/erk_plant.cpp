@@ -10,8 +10,11 @@
 #include <sundials/sundials_context.h>
 
 #include "sundials_compat.hpp"
+#include "sundials_plant_impl.hpp"
 
 namespace uuvtrack::sim {
+
+template class SundialsPlant<ErkPlant>;
 
 namespace {
 

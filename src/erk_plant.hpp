@@ -53,7 +53,7 @@ class ErkPlant : public SundialsPlant<ErkPlant> {
  private:
   friend class SundialsPlant<ErkPlant>;
   struct Sundials;
-  static bool mayContinue() { return true; }
+  bool mayContinue() const { return true; }  // every unchanged period continues
   IntegrationStep integrate(double t0, double t1, const Vec12& x, bool resume, double& t_reached);
   void addStats();
 
@@ -62,5 +62,8 @@ class ErkPlant : public SundialsPlant<ErkPlant> {
   double init_step_ = 0;
   std::unique_ptr<Sundials> s_;
 };
+
+// Instantiated in erk_plant.cpp, where the SUNDIALS types are (sundials_plant_impl.hpp).
+extern template class SundialsPlant<ErkPlant>;
 
 }  // namespace uuvtrack::sim

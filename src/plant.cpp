@@ -12,8 +12,11 @@
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #include "sundials_compat.hpp"
+#include "sundials_plant_impl.hpp"
 
 namespace uuvtrack::sim {
+
+template class SundialsPlant<CvodePlant>;
 
 namespace {
 
@@ -51,8 +54,9 @@ std::string CvodePlant::flagName(int flag) {
   return s;
 }
 
-/// Declared in the order of construction; destroyed in reverse, and before the context and
-/// the state vector of SundialsPlant (solver memory before the objects it references).
+/// Destroyed in reverse order of declaration: the CVODE memory first (it is created before
+/// the matrix and the solvers, but refers to them once attached), then the nonlinear solver,
+/// the linear solver and the matrix; all before SundialsPlant's state vector and context.
 struct CvodePlant::Sundials {
   std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatrixDeleter> A;
   std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, LinSolDeleter> ls;

@@ -76,4 +76,7 @@ class CvodePlant : public SundialsPlant<CvodePlant> {
   std::unique_ptr<Sundials> s_;
 };
 
+// Instantiated in plant.cpp, where the SUNDIALS types are (sundials_plant_impl.hpp).
+extern template class SundialsPlant<CvodePlant>;
+
 }  // namespace uuvtrack::sim

@@ -14,20 +14,16 @@
 ///                               double& t_reached);   restart at (t0, x) unless resume, then
 ///                                                     integrate to the stop time t1
 ///
-/// Host-only (std::string, exceptions for set-up errors).
-#include <algorithm>
-#include <cmath>
+/// This header holds no SUNDIALS type: the definitions that need one are in
+/// sundials_plant_impl.hpp, which only the two plants' .cpp files include; each instantiates
+/// its base there (the plant headers declare it extern). Host-only (std::string, exceptions
+/// for set-up errors).
 #include <memory>
 #include <stdexcept>
 #include <string>
-#include <type_traits>
-
-#include <nvector/nvector_serial.h>
-#include <sundials/sundials_context.h>
 
 #include "plant_rhs.hpp"
 #include "scenario.hpp"
-#include "sundials_compat.hpp"
 #include "uuvtrack/dynamics/model.hpp"
 
 namespace uuvtrack::sim {
@@ -63,7 +59,7 @@ struct IntegrationStep {
 template <class Plant>
 class SundialsPlant {
  public:
-  static constexpr sunindextype kStates = 12;
+  static constexpr int kStates = 12;
 
   SundialsPlant(const SundialsPlant&) = delete;
   SundialsPlant& operator=(const SundialsPlant&) = delete;
@@ -84,46 +80,7 @@ class SundialsPlant {
   /// period or the previous one) and the plant allows it (mayContinue()): then it continues
   /// with its step size (and CVODE its order). Throws std::runtime_error only for set-up
   /// errors; numerical failure is returned.
-  AdvanceResult advance(double t0, double t1, const Vector6<double>& tau, Vec12& x) {
-    AdvanceResult res;
-    // The actuators cannot exceed their limit, whatever the controller sends.
-    const Vector6<double> tau_clipped = clipped(tau);
-    // A thruster transient changes the force within the period: never resume across one.
-    const bool transient = transient_.apply(rhs_, t0);
-    const bool resume = self().mayContinue() && can_continue_ && t0 == t_end_ && x == x_end_ &&
-                        tau_clipped == tau_held_ && !transient;
-    can_continue_ = false;
-    tau_held_ = tau_clipped;
-    flags_ = RhsFlags{};
-    last_error_.clear();
-    auto fail = [&](int flag, const std::string& what) {
-      res.ok = false;
-      res.flag = flag;
-      res.message = what + " (" + Plant::flagName(flag) + ")";
-      return res;
-    };
-    if (resume)
-      ++continuations_;
-    else
-      ++reinits_;
-    double t_reached = t0;
-    const IntegrationStep step = self().integrate(t0, t1, x, resume, t_reached);
-    if (step.flag < 0) return fail(step.flag, step.what);
-    if (std::abs(t_reached - t1) > 1e-12 * std::max(1.0, std::abs(t1)))
-      return fail(step.flag, std::string(Plant::kReturnName) + " returned at t = " +
-                                 std::to_string(t_reached) + " instead of the stop time");
-    x = Eigen::Map<const Vec12>(stateData());
-    if (!x.allFinite()) {
-      res.ok = false;
-      res.flag = step.flag;
-      res.message = "non-finite state at t = " + std::to_string(t1) + " s";
-      return res;
-    }
-    can_continue_ = true;
-    t_end_ = t1;
-    x_end_ = x;
-    return res;
-  }
+  AdvanceResult advance(double t0, double t1, const Vector6<double>& tau, Vec12& x);
 
   const SolverStats& stats() const { return stats_; }
   /// advance() calls that restarted the solver / continued without a restart.
@@ -145,22 +102,7 @@ class SundialsPlant {
   long solverWarnings() const { return warnings_; }
 
  protected:
-  /// Creates the context and the state vector (zero, fused operations on); thrust_limit
-  /// [N, N m] clips every channel of tau.
-  SundialsPlant(const PlantVehicle& vehicle, const Disturbance& disturbance,
-                const SolverOptions& options, double cos_theta_min, double thrust_limit)
-      : rhs_(vehicle, disturbance, cos_theta_min),
-        options_(options),
-        tau_max_(thrust_limit),
-        serial_(std::make_unique<Serial>()) {
-    SUNContext ctx = nullptr;
-    check(sundials::createContext(&ctx), "SUNContext_Create");
-    serial_->ctx.reset(ctx);
-    serial_->y.reset(checkPtr(N_VNew_Serial(kStates, ctx), "N_VNew_Serial"));
-    N_VConst(0.0, serial_->y.get());
-    check(N_VEnableFusedOps_Serial(serial_->y.get(), SUNTRUE), "N_VEnableFusedOps_Serial");
-  }
-  ~SundialsPlant() = default;
+  ~SundialsPlant();
 
   /// Throws "<solver> set-up: <what> failed: <flag name>" for a negative flag.
   static void check(int flag, const char* what) {
@@ -176,41 +118,37 @@ class SundialsPlant {
     return p;
   }
 
+  /// tau with every channel clipped to +-thrust_limit.
   Vector6<double> clipped(const Vector6<double>& tau) const {
     return tau.cwiseMax(-tau_max_).cwiseMin(tau_max_);
   }
   /// The next advance() restarts the solver whatever it is given.
   void forgetEnd() { can_continue_ = false; }
-  SUNContext context() const { return serial_->ctx.get(); }
-  N_Vector stateVector() const { return serial_->y.get(); }
+  /// The SUNContext and the state N_Vector (sundials_plant_impl.hpp).
+  auto context();
+  auto stateVector();
   /// The state vector's data (NV_DATA_S: no call into the shared library).
-  double* stateData() const { return NV_DATA_S(serial_->y.get()); }
+  double* stateData();
 
   PlantRhs rhs_;
   SolverOptions options_;
-  double tau_max_;
   Vector6<double> tau_held_ = Vector6<double>::Zero();
   RhsFlags flags_;  // set by the RHS
   SolverStats stats_;
   std::string last_error_;
 
  private:
-  struct ContextDeleter {
-    void operator()(SUNContext ctx) const { SUNContext_Free(&ctx); }
-  };
-  struct VectorDeleter {
-    void operator()(N_Vector v) const { N_VDestroy(v); }
-  };
-  /// Declared in the order of construction; destroyed in reverse, and after the plant's own
-  /// solver memory (a derived class's members go first).
-  struct Serial {
-    std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextDeleter> ctx;
-    std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorDeleter> y;
-  };
+  friend Plant;
+  struct Serial;  // the context and the state vector (sundials_plant_impl.hpp)
+
+  /// Creates the context and the state vector (zero, fused operations on); thrust_limit
+  /// [N, N m] clips every channel of tau.
+  SundialsPlant(const PlantVehicle& vehicle, const Disturbance& disturbance,
+                const SolverOptions& options, double cos_theta_min, double thrust_limit);
 
   Plant& self() { return static_cast<Plant&>(*this); }
-  const Plant& self() const { return static_cast<const Plant&>(*this); }
 
+  double tau_max_;
   bool can_continue_ = false;    // the previous advance() succeeded: the solver holds its end
   double t_end_ = 0;             // where it ended
   Vec12 x_end_ = Vec12::Zero();  // the state it returned

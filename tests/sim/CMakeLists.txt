@@ -27,7 +27,9 @@ target_include_directories(test_sim_firmware PRIVATE ${PROJECT_SOURCE_DIR}/examp
 # copy runs. Standard-library Python only; skipped without an interpreter. find_program, not
 # find_package(Python3): python/CMakeLists.txt chooses the module's interpreter later and
 # must not find one already chosen here.
-if(EXISTS /usr/bin/python3)
+if(Python3_EXECUTABLE)
+  set(_uuvtrack_tune_python ${Python3_EXECUTABLE})  # given with -DPython3_EXECUTABLE=...
+elseif(EXISTS /usr/bin/python3)
   set(_uuvtrack_tune_python /usr/bin/python3)
 else()
   find_program(_uuvtrack_tune_python NAMES python3 NO_CACHE)
@@ -37,5 +39,8 @@ if(_uuvtrack_tune_python)
     COMMAND ${CMAKE_COMMAND} -E env UUVSIM=$<TARGET_FILE:uuvsim>
             ${_uuvtrack_tune_python} ${PROJECT_SOURCE_DIR}/scripts/tune.py --solver both spread
             --copies 3 --step 0 --check)
-  set_tests_properties(tune_spread_deterministic PROPERTIES LABELS sim TIMEOUT 120)
+  # tune.py runs two simulations at a time.
+  set_tests_properties(tune_spread_deterministic PROPERTIES LABELS sim TIMEOUT 120 PROCESSORS 2)
+else()
+  message(STATUS "tests/sim: no python3 found, tune_spread_deterministic is not registered")
 endif()
