@@ -55,6 +55,7 @@ thrusters:               # overrides of the vehicle file's event trigger (used b
 # (x y z phi theta psi, u v w p q r): K = alpha2/alpha1 and eps [1/s].
 controllers:
   edlismc:
+    coupling: measured   # the reading these gains were found with (docs/equations.md D-6)
     location:
       alpha1: [1.9, 1.9, 1.9, 13, 13, 13]
       alpha2: [0.456, 0.456, 0.456, 10.304, 3.904, 4.647]
@@ -67,6 +68,7 @@ controllers:
       min_interval: 0
       policy: {kind: filtered, filter_time_constant: 0.034}   # [s] low-pass of each thruster command before the gate
   dlismc:
+    coupling: measured
     location:
       alpha1: [1.9, 1.9, 1.9, 13, 13, 13]
       alpha2: [0.456, 0.456, 0.456, 10.304, 3.904, 4.647]

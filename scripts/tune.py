@@ -13,7 +13,7 @@ group, per-channel xi and the trigger rule):
     sigma [-], xi [6 values, N and N m]
     policy        the trigger.policy section (kind, confirm_samples, event_at_limit, ...)
     min_interval  [s] (optional)
-    coupling      "measured" or "commanded" (optional: the speed loop's coupling option)
+    coupling      "measured", "commanded" or "none" (optional: the speed loop's coupling option)
     sigma_r       [-] (optional) sigma of the moments when it differs from the forces'
 
 A rate may also be a list of three, one per axis (u v w for _t, p q r for _r): the
@@ -62,6 +62,9 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SOLVERS = ("fast",)
 SIM = os.environ.get("UUVSIM", os.path.join(ROOT, "build", "release", "apps", "uuvsim"))
 SCENARIOS = ("scenario1", "scenario2")
+# The speed loop's coupling readings (docs/equations.md D-6), in the order a search step
+# cycles through them.
+COUPLINGS = ("measured", "commanded", "none")
 # The claims (final_max) come from each scenario file's `claims:` block, which uuvsim copies
 # into summary.json (run_one returns them with the errors, in ERROR_FIGURES order).
 
@@ -251,7 +254,7 @@ def perturb_point(rng, p, keys, width, max_changes, sigma_steps):
     (xi_uv: surge and sway; xi_w ... xi_r: one channel; xi_t / xi_rot: all translational /
     rotational) times exp(N(0, width)); "Kl_r@q": one axis of a rate (the rate becomes a
     list of three); sigma moved by one of sigma_steps (within [0, 0.2]; sigma_r is not
-    moved); "coupling": the other coupling option; "policy": a rule drawn with its
+    moved); "coupling": the next coupling reading; "policy": a rule drawn with its
     parameter."""
     q = json.loads(json.dumps(p))
     for _ in range(rng.randint(1, max_changes)):
@@ -274,7 +277,10 @@ def perturb_point(rng, p, keys, width, max_changes, sigma_steps):
             v[("uvw" if name.endswith("_t") else "pqr").index(axis)] *= f
             q[name] = v
         elif k == "coupling":
-            q["coupling"] = "commanded" if q.get("coupling", "measured") == "measured" else "measured"
+            # The next reading in COUPLINGS' cycle (no random draw: earlier seeds keep their
+            # streams).
+            c = COUPLINGS.index(q.get("coupling", "measured"))
+            q["coupling"] = COUPLINGS[(c + 1) % len(COUPLINGS)]
         elif k == "policy":
             pol = q.setdefault("policy", {})
             kind = rng.choice(["static", "dynamic", "filtered", "confirmed", "confirmed"])

@@ -140,6 +140,54 @@ TEMPLATE_TEST_CASE("speed loop on the nominal model gives back nu_dot* exactly",
   CHECK(std::abs(acc(3) - raw.nuDotStar()(3)) > S(1));
 }
 
+TEMPLATE_TEST_CASE("speed loop: coupling none leaves out exactly the m0 zG terms", "[control]",
+                   float, double) {
+  // kNone computes diag(M) nu_dot* + b: it differs from kCommanded by M_off nu_dot* (the
+  // m0 zG entries of u, v, p, q) and nowhere else, and at the first sample it equals
+  // kMeasured (whose acceleration is zero there).
+  using S = TestType;
+  ControllerParams<S> p = testParams<S>(ControllerKind::kDlismc);
+  p.ismc.compensate_reaction_torque = false;  // tau is the law itself
+  p.tau_max = S(1e6);                         // no saturation
+  const Model<S> model(p.model);
+  Matrix6<S> m_off = model.M();
+  m_off.diagonal().setZero();
+  REQUIRE(m_off.cwiseAbs().maxCoeff() > S(1));  // the vehicle has an m0 zG coupling
+  const Vector6<S> eta = vec6<S>(1, 2, 3, 0.3, -0.4, 2.0);
+  const Vector6<S> nu_d = vec6<S>(0.5, -0.3, 0.2, 0.1, -0.2, 0.15);
+  const Vector6<S> nu_d_dot = vec6<S>(0.05, 0.1, -0.2, 0.3, -0.1, 0.2);
+  auto loopWith = [&](CouplingAcceleration c) {
+    ControllerParams<S> q = p;
+    q.ismc.coupling = c;
+    return SpeedLoop<S>(q.ismc, q.model, q.tau_max, q.period);
+  };
+  SpeedLoop<S> none = loopWith(CouplingAcceleration::kNone);
+  SpeedLoop<S> commanded = loopWith(CouplingAcceleration::kCommanded);
+  SpeedLoop<S> measured = loopWith(CouplingAcceleration::kMeasured);
+  const Vector6<S> nus[2] = {vec6<S>(0.7, -0.1, 0.3, -0.2, 0.1, 0.4),
+                             vec6<S>(0.4, -0.5, 0.25, 0.3, -0.3, 0.0)};
+  for (int k = 0; k < 2; ++k) {
+    INFO("sample " << k);
+    const Vector6<S> t_none = none.compute(eta, nus[k], nu_d, nu_d_dot);
+    const Vector6<S> t_cmd = commanded.compute(eta, nus[k], nu_d, nu_d_dot);
+    const Vector6<S> t_meas = measured.compute(eta, nus[k], nu_d, nu_d_dot);
+    REQUIRE(none.nuDotStar() == commanded.nuDotStar());
+    const Vector6<S> coupling = m_off * none.nuDotStar();
+    CHECK(coupling.cwiseAbs().maxCoeff() > S(0.1));  // the terms matter at this state
+    CHECK((t_cmd - t_none - coupling).cwiseAbs().maxCoeff() <= tol<S>(1e-3, 1e-10));
+    CHECK(t_none(2) == t_cmd(2));  // heave and yaw carry no m0 zG entry
+    CHECK(t_none(5) == t_cmd(5));
+    if (k == 0) {
+      CHECK(t_meas == t_none);
+    } else {
+      CHECK((t_meas - t_none).cwiseAbs().maxCoeff() > S(0.1));
+    }
+    none.commit();
+    commanded.commit();
+    measured.commit();
+  }
+}
+
 TEMPLATE_TEST_CASE("speed loop clips at tau_max and flags saturation", "[control]", float, double) {
   using S = TestType;
   ControllerParams<S> p = testParams<S>(ControllerKind::kDlismc);

@@ -240,4 +240,9 @@ TEST_CASE("table2ControllerParams(): Table 2 as printed, eps from eq. (50)", "[c
   CHECK(p.ismc.speed.eps(3) ==
         Approx(2.0 * 0.01 * (2.0 + 10.0 + 4.0 + 200.0 * 0.027 / 0.063) / 4.63));
   CHECK(p.trigger.xi(3) == Approx(10));
+  // The paper's coupling reading (eq. (33)-(38) as printed), where the default preset
+  // leaves the m0 zG terms out (docs/equations.md D-6).
+  CHECK(p.ismc.coupling == CouplingAcceleration::kMeasured);
+  CHECK(defaultControllerParams<double>(ControllerKind::kEdlismc).ismc.coupling ==
+        CouplingAcceleration::kNone);
 }

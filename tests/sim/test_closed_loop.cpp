@@ -54,17 +54,17 @@ struct Reached {
   Thresholds t;
 };
 const Reached kReached[] = {
-    // measured S1 EDLISMC (defaults of tune.py robust): 0.0222 m, 0.0037 rad, 0.0190 m/s,
-    // 0.0101 rad/s, 10.5 % triggers; DLISMC 0.0184, 0.0018, 0.0101, 0.0045
-    {"scenario1", ControllerKind::kEdlismc, {"", {{0.03, 0.0045, 0.05, 0.015}}, 0.12}},
+    // measured S1 EDLISMC (defaults of docs/tuning.md's fourth round): 0.0246 m, 0.0031 rad,
+    // 0.0233 m/s, 0.0084 rad/s, 9.5 % triggers; DLISMC 0.0191, 0.0017, 0.0106, 0.0047
+    {"scenario1", ControllerKind::kEdlismc, {"", {{0.03, 0.0045, 0.05, 0.015}}, 0.11}},
     {"scenario1", ControllerKind::kDlismc, {"", {{0.025, 0.003, 0.015, 0.007}}, 1.0}},
     // measured S1 PID 0.0409 m, 0.0005 rad, 0.0090 m/s, 0.0005 rad/s; DLPID 0.0156, 0.0011,
     // 0.0021, 0.0006 (gains of scripts/tune_baselines.py)
     {"scenario1", ControllerKind::kPid, {"", {{0.048, 0.001, 0.015, 0.001}}, 1.0}},
     {"scenario1", ControllerKind::kDlpid, {"", {{0.025, 0.002, 0.004, 0.001}}, 1.0}},
-    // measured S2 EDLISMC: 0.0261 m, 0.0030 rad, 0.0251 m/s, 0.0081 rad/s, 10.5 % triggers;
-    // DLISMC 0.0189, 0.0016, 0.0098, 0.0047
-    {"scenario2", ControllerKind::kEdlismc, {"", {{0.035, 0.005, 0.05, 0.02}}, 0.12}},
+    // measured S2 EDLISMC: 0.0206 m, 0.0032 rad, 0.0351 m/s, 0.0088 rad/s, 9.2 % triggers;
+    // DLISMC 0.0189, 0.0016, 0.0099, 0.0046
+    {"scenario2", ControllerKind::kEdlismc, {"", {{0.035, 0.005, 0.05, 0.02}}, 0.11}},
     {"scenario2", ControllerKind::kDlismc, {"", {{0.025, 0.003, 0.015, 0.007}}, 1.0}},
     // measured S2 PID 0.0246, 0.0005, 0.0065, 0.0004; DLPID 0.0129, 0.0020, 0.0014, 0.0005
     {"scenario2", ControllerKind::kPid, {"", {{0.04, 0.001, 0.012, 0.0008}}, 1.0}},

@@ -326,10 +326,10 @@ TEST_CASE("montecarlo: the default trigger keeps EDLISMC near DLISMC at few upda
           "[sim][montecarlo][robust]") {
   // Issue 14's target, on the first 100 runs of the README's set (seed 1): EDLISMC with the
   // default gains and trigger (confirmed rule, limit events) succeeds within a few points of
-  // DLISMC on the same gains, with a median of about 13 % of the updates. The paper's static
+  // DLISMC on the same gains, with a median of about 11-12 % of the updates. The paper's static
   // rule without limit events, on the same gains, needs far more updates and loses runs.
-  // Measured: S1 93 % vs 94 %, median 754; S2 89 % vs 88 %, median 780; the paper's rule
-  // S1 88 % at 1195 updates (docs/tuning.md, "The robust search").
+  // Measured: S1 90 % vs 94 %, median 664; S2 89 % vs 88 %, median 702; the paper's rule
+  // S1 85 % at 925 updates (docs/tuning.md, "The robust search" and "The fourth round").
   MonteCarloConfig c;
   c.runs = 100;
   c.seed = 1;
@@ -345,7 +345,7 @@ TEST_CASE("montecarlo: the default trigger keeps EDLISMC near DLISMC at few upda
     CHECK(se >= sd - 0.05);
     CHECK(se >= 0.85);
     const double median = e["triggers"]["p50"].get<double>();
-    CHECK(median <= 0.14 * 6000);
+    CHECK(median <= 0.13 * 6000);
     if (std::string(name) == "scenario1") {
       Scenario paper = base;
       auto& trig = paper.controllers[static_cast<std::size_t>(ControllerKind::kEdlismc)].trigger;

@@ -25,24 +25,26 @@ inline Vector6<Scalar> vec6(double translational, double rotational) {
 /// search against the Monte-Carlo set of the README (plant +-20 %, disturbance x0.5 to x2,
 /// noise, initial offsets) that compares EDLISMC with DLISMC on the same gains, with a
 /// penalty on the nominal updates. With it EDLISMC meets every error claim of Sec. 5.2 in
-/// both paper scenarios (worst final_max / claim 0.74 with CVODE) sending 10.5 % of the
-/// time-triggered updates, and in 1000 Monte-Carlo runs (seed 1) succeeds within 2 points
-/// of DLISMC while sending a median 13 %.
+/// both paper scenarios (worst final_max / claim 0.62 with CVODE) sending 9.5 % and 9.2 % of
+/// the time-triggered updates, and in 1000 Monte-Carlo runs (seed 1) succeeds within 2.5
+/// points of DLISMC while sending a median 11-12 %.
 ///
 /// Location loop (rates alpha2/alpha1 and eps in 1/s; 1/alpha1 = boundary layer width):
-/// translation K = 0.17, eps = 1.44 (1.35 in heave), layer 0.78 m; roll K = 2.37,
+/// translation K = 0.17, eps = 1.44 (0.8 in heave), layer 0.78 m; roll K = 2.37,
 /// eps = 2.31; pitch and yaw K = 1.66, eps = 1.32-1.33, layers 0.21-0.27 rad. The slower
 /// pitch and yaw loops are what cut the updates: behind the gate the angle loops run a limit
 /// cycle whose period these two rates set (docs/tuning.md, "What sets the nominal updates"). Speed
-/// loop: translation K = 0.743 1/s, eps = 2.0 1/s, alpha1 = 3.89 (well below the
+/// loop: translation K = 0.743 1/s (0.3 in heave), eps = 2.0 1/s, alpha1 = 3.89 (well below the
 /// zero-order-hold limit of about 20 1/s); rotation K = 42.5 1/s, eps = 1.0-1.7 1/s,
 /// alpha1 = 12.8-13.9: the rotational time constant I/d2 = 0.02 s is shorter than the
 /// period, so the sampled rate loop needs K + eps near d2/I = 50 1/s to move the rate most of
 /// the way in one sample (a continuous-time gain of 5 1/s left a +-200 N m yaw limit cycle
-/// in scenario 2).
+/// in scenario 2). The speed loop leaves out the m0 zG coupling terms (coupling kNone,
+/// docs/equations.md D-6).
 /// Trigger: the `confirmed` rule with 2 samples and events at the thrust limit
-/// (docs/equations.md T-3a, T-5); sigma = 0.02; xi per channel, 7.33 / 7.33 / 4.68 N and
-/// 0.681 / 0.949 / 0.616 N m (Table 2's xi = 10 on the moments would allow 0.05 rad/s of rate
+/// (docs/equations.md T-3a, T-5); sigma = 0.03 on the forces, 0.02 on the moments; xi per
+/// channel, 7.33 / 7.33 / 4.68 N and 0.681 / 0.71 / 0.8 N m (Table 2's xi = 10 on the
+/// moments would allow 0.05 rad/s of rate
 /// error, docs/equations.md E-3).
 /// PID and DLPID: found by scripts/tune_baselines.py to meet the nominal claims of both
 /// paper scenarios (the paper gives no gains, docs/equations.md E-5).
@@ -57,12 +59,15 @@ inline ControllerParams<Scalar> defaultControllerParams(ControllerKind kind) {
   // axis (u v w p q r) where the search moved one axis (docs/tuning.md).
   p.ismc.location.alpha1 = vec6<Scalar>(1.28, 1.28, 1.28, 4.81, 4.81, 3.69);
   p.ismc.location.alpha2 = vec6<Scalar>(0.2176, 0.2176, 0.2176, 11.3997, 7.9846, 6.1254);
-  p.ismc.location.eps = vec6<Scalar>(1.44, 1.44, 1.35, 2.31, 1.32, 1.33);
+  p.ismc.location.eps = vec6<Scalar>(1.44, 1.44, 0.8, 2.31, 1.32, 1.33);
   p.ismc.speed.alpha1 = vec6<Scalar>(3.89, 3.89, 3.89, 13.9, 12.8, 12.8);
-  p.ismc.speed.alpha2 = vec6<Scalar>(2.89027, 2.89027, 2.89027, 590.75, 544, 544);
+  p.ismc.speed.alpha2 = vec6<Scalar>(2.89027, 2.89027, 1.167, 590.75, 544, 544);
   p.ismc.speed.eps = vec6<Scalar>(2, 2, 2, 1.68, 1.46, 1.02);
-  p.trigger.sigma = vec6<Scalar>(0.02, 0.02);
-  p.trigger.xi = vec6<Scalar>(7.33, 7.33, 4.68, 0.681, 0.949, 0.616);
+  // The m0 zG terms left out of the speed loop (docs/equations.md D-6, docs/tuning.md "The
+  // fourth round"): with them every roll event moved the sway force and back.
+  p.ismc.coupling = CouplingAcceleration::kNone;
+  p.trigger.sigma = vec6<Scalar>(0.03, 0.02);
+  p.trigger.xi = vec6<Scalar>(7.33, 7.33, 4.68, 0.681, 0.71, 0.8);
   p.trigger.min_interval = Scalar(0);
   p.trigger.policy.kind = TriggerPolicy::kConfirmed;
   p.trigger.policy.confirm_samples = Scalar(2);
@@ -100,7 +105,8 @@ inline ControllerParams<Scalar> table2ControllerParams() {
   p.ismc.speed.alpha2 = vec6<Scalar>(100, 0.1, 0.1, 0.5, 1, 1.2);
   p.trigger.sigma = vec6<Scalar>(0.01, 0.01);
   p.trigger.xi = vec6<Scalar>(10.0, 10.0);
-  p.trigger.policy = TriggerPolicyParams<Scalar>();  // the paper's static rule
+  p.trigger.policy = TriggerPolicyParams<Scalar>();   // the paper's static rule
+  p.ismc.coupling = CouplingAcceleration::kMeasured;  // eq. (33)-(38) as printed
   const Vector6<Scalar> tau_dM = vec6<Scalar>(10, 9, 3, 4, 2, 6);
   const Scalar tau_M = Scalar(200);
   const Vector6<Scalar> m_jj =
