@@ -13,7 +13,8 @@ group, per-channel xi and the trigger rule):
     sigma [-], xi [6 values, N and N m]
     policy        the trigger.policy section (kind, confirm_samples, event_at_limit, ...)
     min_interval  [s] (optional)
-    coupling      "measured", "commanded" or "none" (optional: the speed loop's coupling option)
+    coupling      "measured", "commanded" or "none" (optional: the speed loop's coupling option;
+                  absent, the default preset's, which `uuvsim dump` reports)
     sigma_r       [-] (optional) sigma of the moments when it differs from the forces'
 
 A rate may also be a list of three, one per axis (u v w for _t, p q r for _r): the
@@ -279,7 +280,7 @@ def perturb_point(rng, p, keys, width, max_changes, sigma_steps):
         elif k == "coupling":
             # The next reading in COUPLINGS' cycle (no random draw: earlier seeds keep their
             # streams).
-            c = COUPLINGS.index(q.get("coupling", "measured"))
+            c = COUPLINGS.index(q.get("coupling") or library_defaults()["coupling"])
             q["coupling"] = COUPLINGS[(c + 1) % len(COUPLINGS)]
         elif k == "policy":
             pol = q.setdefault("policy", {})

@@ -8,9 +8,9 @@
 #include <memory>
 #include <string>
 
-#include "plant.hpp"
 #include "plant_rhs.hpp"
 #include "scenario.hpp"
+#include "sundials_plant.hpp"
 
 namespace uuvtrack::sim {
 

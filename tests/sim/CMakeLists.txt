@@ -28,7 +28,9 @@ target_include_directories(test_sim_firmware PRIVATE ${PROJECT_SOURCE_DIR}/examp
 # find_package(Python3): python/CMakeLists.txt chooses the module's interpreter later and
 # must not find one already chosen here.
 if(Python3_EXECUTABLE)
-  set(_uuvtrack_tune_python ${Python3_EXECUTABLE})  # given with -DPython3_EXECUTABLE=...
+  # given with -DPython3_EXECUTABLE=..., or on a re-configure the cache entry that
+  # python/CMakeLists.txt set on the first one
+  set(_uuvtrack_tune_python ${Python3_EXECUTABLE})
 elseif(EXISTS /usr/bin/python3)
   set(_uuvtrack_tune_python /usr/bin/python3)
 else()

@@ -22,15 +22,15 @@
 //             min_interval 0 (one period)
 //   thrusters: sigma = 0.02, xi = 0.731 N (per-thruster gate, |u_i - u_held,i| >= sigma |u_i|
 //             + xi on the filtered u_i), direction-preserving scaling (vehicle file)
-// Everything else is ControllerParams' default, as in the simulator (which starts from
-// defaultControllerParams and reads the file over it): T = 0.1 s and tau_max = 200 (the
-// scenario's control_period and thrust_limit), no anti-windup, analytic nu_d_dot, measured
-// coupling accelerations. The controller's model is the Heavy preset, the numbers of
-// vehicles/bluerov2_heavy.yaml (tests/sim/test_vehicle_files.cpp). The images carry no
-// scenario reader, so the numbers are written out here; tests/sim/test_firmware_scenario.cpp
-// reads the file with the simulator's reader and checks that each of them, and the initial
-// state, disturbance and helix of heavy_helix.hpp, are the file's (a change to one side
-// fails it).
+// Everything else is ControllerParams' default: T = 0.1 s and tau_max = 200 (the scenario's
+// control_period and thrust_limit), no anti-windup, analytic nu_d_dot, measured coupling
+// accelerations. The simulator starts from defaultControllerParams (coupling none) and reads
+// the file over it; the two agree because the file says `coupling: measured`. The controller's
+// model is the Heavy preset, the numbers of vehicles/bluerov2_heavy.yaml
+// (tests/sim/test_vehicle_files.cpp). The images carry no scenario reader, so the numbers are
+// written out here; tests/sim/test_firmware_scenario.cpp reads the file with the simulator's reader
+// and checks that each of them, and the initial state, disturbance and helix of heavy_helix.hpp,
+// are the file's (a change to one side fails it).
 //
 // The construction and validation code is in heavy_setup.cpp, compiled with -Os (it runs
 // once, before the loop: size matters, speed does not); the step path (update()) is

@@ -68,14 +68,15 @@ inline constexpr EnumTable<NuDotDesiredSource, 2> kNuDotDesiredSourceNames = {{
 enum class CouplingAcceleration : unsigned char {
   kCommanded = 0,  ///< M nu_dot*: the clean model-based form
   kMeasured = 1,   ///< eq. (33)-(38) literally: backward difference of the measured nu
-  kNone = 2,       ///< the m0 zG entries left out (diagonal M): the sliding term carries them
+  kNone = 2,       ///< off-diagonal M left out (the paper's m0 zG): the sliding term carries it
 };
 inline constexpr EnumTable<CouplingAcceleration, 3> kCouplingAccelerationNames = {{
     {CouplingAcceleration::kCommanded, "commanded", paramDoc("M nu_dot*: the model-based form")},
     {CouplingAcceleration::kMeasured, "measured",
      paramDoc("backward difference of the measured nu, eq. (33)-(38) literally")},
     {CouplingAcceleration::kNone, "none",
-     paramDoc("the m0 zG terms left out of the law (diagonal M); docs/equations.md D-6")},
+     paramDoc("the off-diagonal of M left out of the law (the m0 zG terms of the paper's "
+              "model); docs/equations.md D-6")},
 }};
 
 /// Anti-windup of the integral surfaces (the paper has none).

@@ -24,10 +24,11 @@ inline Vector6<Scalar> vec6(double translational, double rotational) {
 /// which one runs. The ISMC gains and the trigger come from `scripts/tune.py robust`: a
 /// search against the Monte-Carlo set of the README (plant +-20 %, disturbance x0.5 to x2,
 /// noise, initial offsets) that compares EDLISMC with DLISMC on the same gains, with a
-/// penalty on the nominal updates. With it EDLISMC meets every error claim of Sec. 5.2 in
-/// both paper scenarios (worst final_max / claim 0.62 with CVODE) sending 9.5 % and 9.2 % of
-/// the time-triggered updates, and in 1000 Monte-Carlo runs (seed 1) succeeds within 2.5
-/// points of DLISMC while sending a median 11-12 %.
+/// penalty on the nominal updates; the coupling, heave, sigma and the pitch and yaw xi were
+/// then moved by hand and measured the same way (docs/tuning.md, "The fourth round"). With it
+/// EDLISMC meets every error claim of Sec. 5.2 in both paper scenarios (worst final_max / claim
+/// 0.62 with CVODE) sending 9.5 % and 9.2 % of the time-triggered updates, and in 1000 Monte-Carlo
+/// runs (seed 1) succeeds within 2.5 points of DLISMC while sending a median 11-12 %.
 ///
 /// Location loop (rates alpha2/alpha1 and eps in 1/s; 1/alpha1 = boundary layer width):
 /// translation K = 0.17, eps = 1.44 (0.8 in heave), layer 0.78 m; roll K = 2.37,

@@ -25,7 +25,8 @@ namespace uuvtrack {
 /// (the paper's eq. (36) does not); coupling chooses whether the off-diagonal m0 zG entries
 /// of M multiply the commanded nu_dot* or the measured acceleration (backward difference of
 /// the measured nu over one period, zero at the first sample; eq. (33)-(38) literally), or
-/// are left out (kNone: diagonal M, the coupling is left to the sliding term);
+/// are left out (kNone: diagonal M, the coupling is left to the sliding term; with a general
+/// model that drops its off-diagonal rigid-body and added-mass terms too);
 /// anti_windup kConditional holds h_j while tau_j is clipped in the direction the integral
 /// pushes. The sliding term has the minus sign of eq. (48) (printed + in (33), (35)).
 ///
@@ -88,11 +89,11 @@ class SpeedLoop {
     const Vec6 reach = p_.speed.eps.cwiseQuotient(p_.speed.alpha1);
     nu_dot_star_ = nu_d_dot - rate.cwiseProduct(e_) - reach.cwiseProduct(sat(s_));
 
-    Vec6 coupled_acc = Vec6::Zero();  // kNone, and kMeasured at the first sample
-    if (p_.coupling == CouplingAcceleration::kCommanded)
-      coupled_acc = nu_dot_star_;
-    else if (p_.coupling == CouplingAcceleration::kMeasured && initialized_)
-      coupled_acc = (nu - nu_prev_) / T_;
+    Vec6 coupled_acc = nu_dot_star_;
+    if (p_.coupling != CouplingAcceleration::kCommanded)  // kNone, kMeasured at the first sample
+      coupled_acc = p_.coupling == CouplingAcceleration::kMeasured && initialized_
+                        ? Vec6((nu - nu_prev_) / T_)
+                        : Vec6(Vec6::Zero());
     const Vec6 f = m_diag_.cwiseProduct(nu_dot_star_) + m_off_ * coupled_acc + model_.bias(eta, nu);
     tau_raw_ = p_.compensate_reaction_torque ? model_.actuationInverse(f) : f;
     act_.apply(tau_raw_, tau_, saturated_);
