@@ -213,9 +213,16 @@ def worse(a, b):
     return r
 
 
-def evaluate(pool, points):
-    jobs = [(scn, p, solver) for p in points for scn in SCENARIOS for solver in SOLVERS]
-    res = pool.map(run_one, jobs)
+def run_points(pool, points):
+    """Every run of every point: point-major, then scenario, then integrator (SOLVERS)."""
+    return pool.map(run_one, [(scn, p, solver) for p in points for scn in SCENARIOS
+                              for solver in SOLVERS])
+
+
+def evaluate(pool, points, res=None):
+    """Per point (worst error/claim, max total, per-scenario run), each scenario's run the
+    worse of its integrators'. res: run_points()'s result when the caller has it already."""
+    res = run_points(pool, points) if res is None else res
     n = len(SOLVERS)
     per_point = len(SCENARIOS) * n
     out = []
@@ -504,7 +511,6 @@ def spread(args):
     several of these apart), the range, and the mean updates per channel. With --check it
     exits non-zero unless every copy ran and, at --step 0, every copy gave the same
     triggers and errors with each integrator of --solver (the simulator is deterministic)."""
-    global SOLVERS
     base = json.load(open(args.point)) if args.point else library_defaults()
     half = args.copies // 2
     if args.step != 0 and abs(args.step) < 1e-5:
@@ -514,22 +520,22 @@ def spread(args):
         sys.exit(f"tune.py spread: --copies {args.copies} with --step {args.step:g} makes a "
                  f"factor 1 + j step <= 0")
     points = spread_copies(base, args.key, args.step, args.copies)
-    solvers = SOLVERS
     with Pool(2) as pool:
-        if args.check and args.step == 0:
-            # Each integrator alone: evaluate()'s worse-of-two could hide a difference in one.
-            for solver in solvers:
-                SOLVERS = (solver,)
-                for i, (_, _, per) in enumerate(evaluate(pool, points)):
-                    if any(v is None for v in per.values()):
-                        sys.exit(f"tune.py spread: copy {i} failed with --solver {solver}")
-                    if i == 0:
-                        first = per
-                    elif per != first:
-                        sys.exit(f"tune.py spread: identical copies 0 and {i} differ with "
-                                 f"--solver {solver}: {first} against {per}")
-            SOLVERS = solvers
-        res = evaluate(pool, points)
+        runs = run_points(pool, points)
+    if args.check and args.step == 0:
+        # Each integrator alone: evaluate()'s worse-of-two could hide a difference in one.
+        n = len(SOLVERS)
+        for j, solver in enumerate(SOLVERS):
+            for i in range(len(points)):
+                per = {s: runs[(i * len(SCENARIOS) + k) * n + j] for k, s in enumerate(SCENARIOS)}
+                if any(v is None for v in per.values()):
+                    sys.exit(f"tune.py spread: copy {i} failed with --solver {solver}")
+                if i == 0:
+                    first = per
+                elif per != first:
+                    sys.exit(f"tune.py spread: identical copies 0 and {i} differ with "
+                             f"--solver {solver}: {first} against {per}")
+    res = evaluate(None, points, runs)
     ok = [r for r in res if not math.isinf(r[0])]
     if len(ok) < len(res):
         print(f"tune.py spread: {len(res) - len(ok)} of {len(res)} copies failed", file=sys.stderr)
