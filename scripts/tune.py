@@ -214,21 +214,20 @@ def worse(a, b):
 
 
 def run_points(pool, points):
-    """Every run of every point: point-major, then scenario, then integrator (SOLVERS)."""
-    return pool.map(run_one, [(scn, p, solver) for p in points for scn in SCENARIOS
+    """Every run of every point, per point a dict scenario -> [one run per integrator of
+    SOLVERS] (None for a failed run)."""
+    flat = pool.map(run_one, [(scn, p, solver) for p in points for scn in SCENARIOS
                               for solver in SOLVERS])
+    it = iter(flat)
+    return [{s: [next(it) for _ in SOLVERS] for s in SCENARIOS} for _ in points]
 
 
-def evaluate(pool, points, res=None):
-    """Per point (worst error/claim, max total, per-scenario run), each scenario's run the
-    worse of its integrators'. res: run_points()'s result when the caller has it already."""
-    res = run_points(pool, points) if res is None else res
-    n = len(SOLVERS)
-    per_point = len(SCENARIOS) * n
+def summarise(runs):
+    """Per point of run_points()'s result (worst error/claim, max total, per-scenario run),
+    each scenario's run the worse of its integrators'."""
     out = []
-    for i in range(len(points)):
-        runs = res[per_point * i:per_point * (i + 1)]
-        per = {s: functools.reduce(worse, runs[n * k:n * (k + 1)]) for k, s in enumerate(SCENARIOS)}
+    for by_scenario in runs:
+        per = {s: functools.reduce(worse, r) for s, r in by_scenario.items()}
         if any(v is None for v in per.values()):
             out.append((math.inf, math.inf, per))
             continue
@@ -236,6 +235,10 @@ def evaluate(pool, points, res=None):
                     for s in SCENARIOS)
         out.append((worst, max(per[s]["total"] for s in SCENARIOS), per))
     return out
+
+
+def evaluate(pool, points):
+    return summarise(run_points(pool, points))
 
 
 def describe(worst, total, per):
@@ -523,11 +526,10 @@ def spread(args):
     with Pool(2) as pool:
         runs = run_points(pool, points)
     if args.check and args.step == 0:
-        # Each integrator alone: evaluate()'s worse-of-two could hide a difference in one.
-        n = len(SOLVERS)
+        # Each integrator alone: summarise()'s worse-of-two could hide a difference in one.
         for j, solver in enumerate(SOLVERS):
-            for i in range(len(points)):
-                per = {s: runs[(i * len(SCENARIOS) + k) * n + j] for k, s in enumerate(SCENARIOS)}
+            for i, by_scenario in enumerate(runs):
+                per = {s: r[j] for s, r in by_scenario.items()}
                 if any(v is None for v in per.values()):
                     sys.exit(f"tune.py spread: copy {i} failed with --solver {solver}")
                 if i == 0:
@@ -535,7 +537,7 @@ def spread(args):
                 elif per != first:
                     sys.exit(f"tune.py spread: identical copies 0 and {i} differ with "
                              f"--solver {solver}: {first} against {per}")
-    res = evaluate(None, points, runs)
+    res = summarise(runs)
     ok = [r for r in res if not math.isinf(r[0])]
     if len(ok) < len(res):
         print(f"tune.py spread: {len(res) - len(ok)} of {len(res)} copies failed", file=sys.stderr)

@@ -325,7 +325,7 @@ TEST_CASE("montecarlo: the summary records the integrator; fast ERK unless told 
 TEST_CASE("montecarlo: the default trigger keeps EDLISMC near DLISMC at few updates",
           "[sim][montecarlo][robust]") {
   // Issue 14's target, on the first 100 runs of the README's set (seed 1): EDLISMC with the
-  // default gains and trigger (confirmed rule, limit events) succeeds within 6 points of
+  // default gains and trigger (confirmed rule, limit events) succeeds within 5 points of
   // DLISMC on the same gains (the target is 3 over 1000 runs, where the gap is 2.4 and 0.6;
   // these first 100 runs show 4 in scenario 1: sampling), with a median of about 11-12 % of the
   // updates. The paper's static rule without limit events, on the same gains, needs far more
@@ -344,7 +344,7 @@ TEST_CASE("montecarlo: the default trigger keeps EDLISMC near DLISMC at few upda
     const auto& e = doc["summary"]["controllers"]["edlismc"];
     const auto& d = doc["summary"]["controllers"]["dlismc"];
     const double se = e["success_rate"].get<double>(), sd = d["success_rate"].get<double>();
-    CHECK(se >= sd - 0.06);
+    CHECK(se >= sd - 0.05);
     CHECK(se >= 0.85);
     const double median = e["triggers"]["p50"].get<double>();
     CHECK(median <= 0.13 * 6000);
