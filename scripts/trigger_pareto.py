@@ -8,11 +8,12 @@ DLISMC's Monte-Carlo success rate is the time-triggered reference. The scenario 
 YAML: uuvsim reads them as they are), so the rest of the configuration is the library's.
 
 Usage:
-    scripts/trigger_pareto.py [--runs 200] [--out out/pareto] [--readme README.md]
+    scripts/trigger_pareto.py [--runs 200] [--data docs/trigger_pareto.json] [--readme README.md]
                               [--png docs/trigger_pareto.png] [-- extra montecarlo options]
 
-Writes OUT/pareto.json, the Markdown table (into README.md between the `pareto` markers
+Writes the data (--data), the Markdown table (into README.md between the `pareto` markers
 with --readme) and the figure (matplotlib; re-run under /usr/bin/python3 if needed).
+The figure alone, from written data: --plot-only PNG --from DATA.
 The uuvsim binary: $UUVSIM, else build/release/apps/uuvsim.
 """
 import argparse
@@ -50,7 +51,7 @@ SWEEP = (
 def point_name(policy, scale):
     limit = "" if policy.get("event_at_limit") else ", no limit events"
     if policy["kind"] == "dynamic":
-        return f"dynamic theta={policy['theta']:g}{limit}"
+        return f"dynamic theta={policy['theta']:g} lambda={policy['lambda']:g}{limit}"
     if policy["kind"] == "filtered":
         return f"filtered T_f={policy['filter_time_constant']:g} s{limit}"
     if policy["kind"] == "confirmed":
@@ -106,14 +107,16 @@ def table(results):
     return "\n".join(lines) + "\n"
 
 
-def plot(results, png):
+def plot(results, png, data):
+    """The figure of `results` into png; data is the file that holds results (for the
+    re-run under /usr/bin/python3 when this interpreter has no matplotlib)."""
     try:
         import matplotlib
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
     except ImportError:
         if sys.executable != "/usr/bin/python3" and os.path.exists("/usr/bin/python3"):
-            subprocess.run(["/usr/bin/python3", __file__, "--plot-only", png, "--from", results["file"]], check=True)
+            subprocess.run(["/usr/bin/python3", __file__, "--plot-only", png, "--from", data], check=True)
             return
         raise
     fig, axes = plt.subplots(1, 2, figsize=(10, 4), sharey=True)
@@ -138,7 +141,7 @@ def plot(results, png):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--runs", type=int, default=200)
-    ap.add_argument("--out", default=os.path.join(ROOT, "out", "pareto"))
+    ap.add_argument("--data", default=os.path.join(ROOT, "docs", "trigger_pareto.json"))
     ap.add_argument("--readme")
     ap.add_argument("--png", default=os.path.join(ROOT, "docs", "trigger_pareto.png"))
     ap.add_argument("--plot-only")
@@ -146,11 +149,11 @@ def main():
     ap.add_argument("extra", nargs="*", help="options passed to uuvsim montecarlo (after --)")
     args = ap.parse_args()
     if args.plot_only:
-        plot(json.load(open(args.source)), args.plot_only)
+        plot(json.load(open(args.source)), args.plot_only, args.source)
         return 0
     if not os.path.exists(SIM):
         sys.exit(f"uuvsim not found at {SIM} (build the release preset or set UUVSIM)")
-    os.makedirs(args.out, exist_ok=True)
+    os.makedirs(os.path.dirname(os.path.abspath(args.data)), exist_ok=True)
     results = {"runs": args.runs, "extra": args.extra, "dlismc": {}, "points": []}
     work = tempfile.mkdtemp(prefix="uuvpareto-")
     try:
@@ -175,14 +178,15 @@ def main():
                   flush=True)
     finally:
         shutil.rmtree(work, ignore_errors=True)
-    results["file"] = os.path.join(args.out, "pareto.json")
-    with open(results["file"], "w") as f:
+    # Written whole to a temporary file first, so that a failed run leaves the old data.
+    with open(args.data + ".tmp", "w") as f:
         json.dump(results, f, indent=1)
+    os.replace(args.data + ".tmp", args.data)
     text = table(results)
     print(text)
     if args.readme:
         replace_block(args.readme, "pareto", text)
-    plot(results, args.png)
+    plot(results, args.png, args.data)
     return 0
 
 

@@ -352,7 +352,8 @@ def search(args):
 def run_mc(scn, p, runs, seed):
     """Monte-Carlo of EDLISMC and DLISMC (the point's gains) on one scenario, the README's
     perturbation set (uuvsim montecarlo's defaults): success rates, EDLISMC's median
-    trigger total, or None when uuvsim fails."""
+    trigger total and its misses per claim (runs whose final_max exceeds the claim, or that
+    failed; ERROR_FIGURES order), or None when uuvsim fails."""
     with scenario_copy(scn, p) as (d, path):
         out = os.path.join(d, "mc.json")
         r = subprocess.run([SIM, "montecarlo", path, "--runs", str(runs), "--seed", str(seed),
@@ -361,13 +362,36 @@ def run_mc(scn, p, runs, seed):
         if r.returncode != 0 or not os.path.exists(out):
             sys.stderr.write(r.stderr[-400:])
             return None
-        recs = read_json(out)["records"]
+        doc = read_json(out)
+        recs, claims = doc["records"], summary_claims(doc["config"])
         res = {}
         for kind in ("edlismc", "dlismc"):
             mine = [x for x in recs if x["controller"] == kind]
             res[kind] = sum(1 for x in mine if x["success"]) / len(mine)
         res["median"] = statistics.median(x["triggers"] for x in recs if x["controller"] == "edlismc")
+        res["misses"] = claim_misses([x for x in recs if x["controller"] == "edlismc"], claims)
         return res
+
+
+def claim_misses(records, claims):
+    """Per claim (ERROR_FIGURES order), how many of the Monte-Carlo records miss it: a failed
+    run, or a final_max above the claim (NaN, written as null, misses too); None without
+    claims. Exits when the count disagrees with uuvsim's own success flag (a run succeeds
+    when it meets every claim), so that the script and the simulator read the claims alike."""
+    if not claims:
+        return None
+
+    def missed(x, key, c):
+        v = x["final_max"][key]
+        return not (x["ok"] and v is not None and v <= c)
+
+    per_run = [[missed(x, key, c) for (key, _, _), c in zip(ERROR_FIGURES, claims)]
+               for x in records]
+    failed = sum(1 for x in records if not x["success"])
+    if sum(1 for m in per_run if any(m)) != failed:
+        sys.exit(f"tune.py: the per-claim misses disagree with uuvsim's success flag "
+                 f"({sum(1 for m in per_run if any(m))} runs miss a claim, {failed} did not succeed)")
+    return tuple(sum(m[i] for m in per_run) for i in range(len(ERROR_FIGURES)))
 
 
 def robust_cost(nominal, mc, args):
@@ -399,6 +423,9 @@ def describe_robust(cst, nominal, mc):
             parts.append(f"  {s}: nominal {per[s]['total'] if per.get(s) else '-'}; Monte-Carlo "
                          f"EDLISMC {100 * m['edlismc']:.1f} % (median {m['median']:.0f}, "
                          f"{100 * m['median'] / 6000:.1f} %), DLISMC {100 * m['dlismc']:.1f} %")
+            if m.get("misses"):
+                parts.append("    EDLISMC misses per claim: " + ", ".join(
+                    f"{name} {n}" for (_, name, _), n in zip(ERROR_FIGURES, m["misses"])))
     return "\n".join(parts)
 
 

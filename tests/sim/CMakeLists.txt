@@ -43,6 +43,15 @@ if(_uuvtrack_tune_python)
             --copies 3 --step 0 --check)
   # tune.py runs two simulations at a time.
   set_tests_properties(tune_spread_deterministic PROPERTIES LABELS sim TIMEOUT 120 PROCESSORS 2)
+  # tune.py robust on the default point without steps: the nominal runs and a small
+  # Monte-Carlo, whose misses per claim the script counts from the records and checks against
+  # uuvsim's success flag (it exits non-zero when the two disagree).
+  add_test(NAME tune_robust_claim_misses
+    COMMAND ${CMAKE_COMMAND} -E env UUVSIM=$<TARGET_FILE:uuvsim>
+            ${_uuvtrack_tune_python} ${PROJECT_SOURCE_DIR}/scripts/tune.py robust
+            --iterations 0 --mc-runs 20 --mc-seed 1)
+  set_tests_properties(tune_robust_claim_misses PROPERTIES LABELS sim TIMEOUT 120 PROCESSORS 2
+    PASS_REGULAR_EXPRESSION "EDLISMC misses per claim: position [0-9]+, angle [0-9]+")
 else()
-  message(STATUS "tests/sim: no python3 found, tune_spread_deterministic is not registered")
+  message(STATUS "tests/sim: no python3 found, the tune.py tests are not registered")
 endif()

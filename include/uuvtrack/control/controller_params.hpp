@@ -128,7 +128,7 @@ struct EventTriggerParams {
   Vector6<Scalar> xi =
       Vector6<Scalar>::Constant(Scalar(10));  ///< absolute threshold [N, N m], Table 2
   Scalar min_interval = Scalar(0);     ///< minimum inter-event time per channel [s] (0: one period)
-  TriggerPolicyParams<Scalar> policy;  ///< the rule: static (paper), dynamic or filtered
+  TriggerPolicyParams<Scalar> policy;  ///< the rule: static (paper), dynamic, filtered or confirmed
 
   template <class Self, class V>
   static void describe(Self& p, V& v) {

@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// The trigger policies of the event-trigger gate: when a channel's candidate command is
-/// different enough from the held one to be sent. docs/equations.md, T-1 .. T-4.
+/// different enough from the held one to be sent. docs/equations.md, T-1 .. T-5.
 #include "uuvtrack/core/describe.hpp"
 
 namespace uuvtrack {
