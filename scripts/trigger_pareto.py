@@ -25,7 +25,7 @@ import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from uuvtrack_results import ERROR_KEYS, replace_block  # noqa: E402
+from uuvtrack_results import claims_missed, replace_block, summary_claims, summary_final_max  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SIM = os.environ.get("UUVSIM", os.path.join(ROOT, "build", "release", "apps", "uuvsim"))
@@ -79,7 +79,7 @@ def nominal(path, workdir, name):
     subprocess.run([SIM, "run", path, "--controller", "edlismc", "--out", workdir + "/o"],
                    check=True, capture_output=True, text=True)
     s = json.load(open(os.path.join(workdir, "o", name, "edlismc", "summary.json")))
-    met = all(s["errors"][k]["final_max"] <= s["claims"][k] for k in ERROR_KEYS)
+    met = not any(claims_missed(summary_final_max(s), summary_claims(s)))
     return {"triggers": sum(s["triggers"].values()), "claims_met": met}
 
 

@@ -52,8 +52,8 @@ import sys
 import tempfile
 from multiprocessing import Pool
 
-from uuvtrack_results import ERROR_FIGURES, MissingBlock, error_heading, read_json, replace_block, \
-    summary_claims, summary_final_max
+from uuvtrack_results import ERROR_FIGURES, ERROR_KEYS, MissingBlock, claims_missed, error_heading, \
+    read_json, replace_block, summary_claims, summary_final_max
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 # The plant integrators of the nominal runs: "fast" (uuvsim's ERK setting, docs/performance.md)
@@ -380,18 +380,14 @@ def claim_misses(records, claims):
     when it meets every claim), so that the script and the simulator read the claims alike."""
     if not claims:
         return None
-
-    def missed(x, key, c):
-        v = x["final_max"][key]
-        return not (x["ok"] and v is not None and v <= c)
-
-    per_run = [[missed(x, key, c) for (key, _, _), c in zip(ERROR_FIGURES, claims)]
-               for x in records]
+    per_run = [(True,) * len(claims) if not x["ok"]
+               else claims_missed([x["final_max"][k] for k in ERROR_KEYS], claims) for x in records]
+    missing = sum(1 for m in per_run if any(m))
     failed = sum(1 for x in records if not x["success"])
-    if sum(1 for m in per_run if any(m)) != failed:
+    if missing != failed:
         sys.exit(f"tune.py: the per-claim misses disagree with uuvsim's success flag "
-                 f"({sum(1 for m in per_run if any(m))} runs miss a claim, {failed} did not succeed)")
-    return tuple(sum(m[i] for m in per_run) for i in range(len(ERROR_FIGURES)))
+                 f"({missing} runs miss a claim, {failed} did not succeed)")
+    return tuple(map(sum, zip(*per_run)))
 
 
 def robust_cost(nominal, mc, args):
@@ -489,7 +485,7 @@ def tradeoff(args):
             if r is None:
                 rows.append(f"| {f} | {xi} | {s} | failed | | | | | no |")
                 continue
-            ok = all(e <= c for e, c in zip(r["errors"], r["claims"]))
+            ok = not any(claims_missed(r["errors"], r["claims"]))
             claims_of[s] = r["claims"]
             e = r["errors"]
             rows.append(f"| {f}{' (default)' if f == 1.0 else ''} | {xi} | {s} | {r['total']} "

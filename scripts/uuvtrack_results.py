@@ -66,6 +66,12 @@ def summary_claims(summary):
     return None if c is None else tuple(c[k] for k in ERROR_KEYS)
 
 
+def claims_missed(final_max, claims):
+    """Per figure (ERROR_FIGURES order), whether a final_max misses its claim: above it, or NaN
+    (written as null in JSON, read as None), as the simulator's withinClaims counts it."""
+    return tuple(not (v is not None and v <= c) for v, c in zip(final_max, claims))
+
+
 class MissingBlock(Exception):
     """The Markdown file has no <!-- NAME:begin --> ... <!-- NAME:end --> block."""
 

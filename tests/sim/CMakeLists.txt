@@ -50,8 +50,10 @@ if(_uuvtrack_tune_python)
     COMMAND ${CMAKE_COMMAND} -E env UUVSIM=$<TARGET_FILE:uuvsim>
             ${_uuvtrack_tune_python} ${PROJECT_SOURCE_DIR}/scripts/tune.py robust
             --iterations 0 --mc-runs 20 --mc-seed 1)
+  # The pass expression makes ctest ignore the exit code, so the failure messages are named.
   set_tests_properties(tune_robust_claim_misses PROPERTIES LABELS sim TIMEOUT 120 PROCESSORS 2
-    PASS_REGULAR_EXPRESSION "EDLISMC misses per claim: position [0-9]+, angle [0-9]+")
+    PASS_REGULAR_EXPRESSION "EDLISMC misses per claim: position [0-9]+, angle [0-9]+"
+    FAIL_REGULAR_EXPRESSION "disagree with uuvsim|Traceback|uuvsim not found")
 else()
   message(STATUS "tests/sim: no python3 found, the tune.py tests are not registered")
 endif()
