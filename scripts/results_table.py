@@ -1,19 +1,19 @@
 #!/usr/bin/env python3
 """Markdown tables of uuvsim results next to the paper's Tables 3-4 and error claims.
 
-Usage: python3 scripts/results_table.py OUT_DIR [--readme README.md]
+Usage: python3 scripts/results_table.py OUT_DIR
 
 Reads OUT_DIR/*/*/summary.json. Prints two tables: transmissions per thrust channel (with
 the ratio to the time-triggered samples) and the error figures (final_max = largest
 single-axis error over the last 20 s; rms over the run), with the paper's values in the
-rows marked "paper". With --readme FILE, the block between `<!-- results:begin -->` and
-`<!-- results:end -->` in FILE is replaced by the tables.
+rows marked "paper". docs/results.md holds them for the nominal runs
+(`python3 scripts/results.py`, which calls render() here).
 """
 import argparse
 import sys
 
-from uuvtrack_results import ERROR_FIGURES, ERROR_KEYS, MissingBlock, error_heading, label, \
-    load_summaries, replace_block, sort_controllers
+from uuvtrack_results import ERROR_FIGURES, ERROR_KEYS, error_heading, label, load_summaries, \
+    sort_controllers
 
 CHANNELS = ["u", "v", "w", "p", "q", "r"]
 
@@ -87,20 +87,12 @@ def render(runs):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("out_dir")
-    ap.add_argument("--readme", help="rewrite the results block of this Markdown file")
     args = ap.parse_args()
     runs = load_summaries(args.out_dir)
     if not runs:
         print(f"results_table.py: no */*/summary.json under {args.out_dir}", file=sys.stderr)
         return 1
-    text = render(runs)
-    print(text)
-    if args.readme:
-        try:
-            replace_block(args.readme, "results", text)
-        except MissingBlock as e:
-            print(f"results_table.py: {e}", file=sys.stderr)
-            return 1
+    print(render(runs))
     return 0
 
 

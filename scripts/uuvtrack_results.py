@@ -1,6 +1,7 @@
-"""What the report scripts (plot.py, results_table.py, montecarlo_table.py, tune.py) share:
-the controllers' order and labels, the error figures' names, reading uuvsim's summaries, and
-rewriting the generated block of a Markdown file.
+"""What the report scripts (results.py, plot.py, results_table.py, montecarlo_table.py,
+trigger_pareto.py, tune.py) share: the controllers' order and labels, the error figures'
+names, reading uuvsim's summaries, writing a file whole and rewriting the generated block of
+a Markdown file.
 
 Standard library only: plot.py may re-run itself with /usr/bin/python3 (Debian's matplotlib),
 the others run with whatever python3 is first on PATH.
@@ -8,6 +9,7 @@ the others run with whatever python3 is first on PATH.
 import glob
 import json
 import os
+import platform
 
 # The controllers in the order of the paper's tables, and their labels.
 CONTROLLERS = ("edlismc", "dlismc", "pid", "dlpid")
@@ -72,6 +74,35 @@ def claims_missed(final_max, claims):
     return tuple(not (v is not None and v <= c) for v, c in zip(final_max, claims))
 
 
+def machine():
+    """The machine a measurement ran on, as the data files name it: the CPU model of
+    /proc/cpuinfo (the architecture where there is none), the number of CPUs, the system."""
+    model = platform.machine() or "unknown CPU"
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.lower().startswith("model name"):
+                    model = line.split(":", 1)[1].strip()
+                    break
+    except OSError:
+        pass
+    return f"{model}, {os.cpu_count()} CPUs, {platform.system()}"
+
+
+def write_whole(path, text):
+    """Writes text to PATH.tmp, then renames it over PATH: a reader sees the old file or the
+    new one, never half of one."""
+    tmp = path + ".tmp"
+    with open(tmp, "w") as f:
+        f.write(text)
+    os.replace(tmp, path)
+
+
+def write_json(path, doc):
+    """doc as indented JSON (one trailing newline), written whole."""
+    write_whole(path, json.dumps(doc, indent=1) + "\n")
+
+
 class MissingBlock(Exception):
     """The Markdown file has no <!-- NAME:begin --> ... <!-- NAME:end --> block."""
 
@@ -86,7 +117,4 @@ def replace_block(path, name, body):
     e = doc.find(end, b + len(begin)) if b >= 0 else -1
     if e < 0:
         raise MissingBlock(f"{path} has no {begin} ... {end} block")
-    tmp = path + ".tmp"
-    with open(tmp, "w") as f:
-        f.write(doc[: b + len(begin)] + "\n" + body + doc[e:])
-    os.replace(tmp, path)
+    write_whole(path, doc[: b + len(begin)] + "\n" + body + doc[e:])
