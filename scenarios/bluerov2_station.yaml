@@ -38,7 +38,7 @@ thrusters:               # overrides of the vehicle file's event trigger (used b
 # perturbations, about 2600 candidates), keeping the candidate with the smallest
 # command_fraction whose attitude errors stay within about 0.05 rad. It sends 19.5-20.0 % of
 # the thruster commands, just under the 20 % target, with no margin: neighbouring settings
-# send 20-25 % (docs/vehicles.md, "How the gains were found"). PID and DLPID: random search (300
+# send 20-25 % (docs/lab/bluerov2-gains.md). PID and DLPID: random search (300
 # candidates each, log-uniform ranges) minimising the largest final error of the three
 # scenarios relative to 2 cm / 0.02 rad / 2 cm/s / 0.05 rad/s. Rates per channel
 # (x y z phi theta psi, u v w p q r): K = alpha2/alpha1 and eps [1/s].
