@@ -26,7 +26,7 @@ packages=(
   libyaml-cpp-dev        # simulator: scenario files
   libcli11-dev           # simulator: command line
   libbenchmark-dev       # benchmarks (bench/, scripts/bench.sh)
-  python3 python3-matplotlib  # plots and the README results table
+  python3 python3-matplotlib  # plots and docs/results.md (scripts/results.py)
   pybind11-dev python3-dev python3-numpy python3-pytest  # the Python module (python/) and its tests
   parallel               # GNU parallel: Monte-Carlo shards on one machine (docs/reliability.md)
   # scripts/ci-gates.sh: sanitizers need nothing more than g++; these are the other gates

@@ -350,7 +350,7 @@ def search(args):
 
 
 def run_mc(scn, p, runs, seed):
-    """Monte-Carlo of EDLISMC and DLISMC (the point's gains) on one scenario, the README's
+    """Monte-Carlo of EDLISMC and DLISMC (the point's gains) on one scenario, docs/results.md's
     perturbation set (uuvsim montecarlo's defaults): success rates, EDLISMC's median
     trigger total and its misses per claim (runs whose final_max exceeds the claim, or that
     failed; ERROR_FIGURES order), or None when uuvsim fails."""
