@@ -48,6 +48,8 @@ MC_ARGS = ["--runs", "1000", "--seed", "1"]
 MC_KEPT_SHARD = (1, 20)
 # Per-run record fields that measure the machine, not the run; not compared by --check.
 MC_TIMING_KEYS = ("wall_s", "cpu_s", "time_s")
+# The per-run figures the Monte-Carlo table summarises: --check needs them on both sides.
+MC_RECORD_KEYS = ("success", "final_max", "triggers")
 # Figures that plot.py draws from the nominal runs and this script copies beside the data.
 FIGURES = (("scenario1", "trajectory_3d.png"), ("scenario1", "triggers_cumulative.png"))
 # The summary.json keys the tables read; the rest (solver statistics, wall times) is left out.
@@ -364,16 +366,21 @@ def compare_records(stored, fresh, k, n):
     if not got:
         return [f"(c) {name}: shard {k}/{n} has no runs"]
     problems = []
-    config = {key: v for key, v in fresh.get("config", {}).items()}
-    if config != stored["document"].get("config"):
-        diff = sorted(f for f in set(config) | set(stored["document"]["config"])
-                      if config.get(f) != stored["document"]["config"].get(f))
+    # Keys that one side has and the other not (a field added to the configuration or the
+    # records) do not make the tables stale; a value that differs does.
+    config, was = fresh.get("config", {}), stored["document"].get("config", {})
+    diff = sorted(f for f in set(config) & set(was) if config[f] != was[f])
+    if diff:
         problems.append(f"(c) {name}: the configuration differs in {', '.join(diff)}")
     for key in sorted(got):
         if key not in want:
             problems.append(f"(c) {name}: run {key[1]} of {key[0]} is not in the stored document")
-        elif got[key] != want[key]:
-            diff = sorted(f for f in set(got[key]) | set(want[key]) if got[key].get(f) != want[key].get(f))
+            continue
+        missing = [f for f in MC_RECORD_KEYS if f not in got[key] or f not in want[key]]
+        diff = sorted(f for f in set(got[key]) & set(want[key]) if got[key][f] != want[key][f])
+        if missing:
+            problems.append(f"(c) {name}: run {key[1]} of {key[0]} has no {', '.join(missing)}")
+        elif diff:
             problems.append(f"(c) {name}: run {key[1]} of {key[0]} differs in {', '.join(diff)}")
         if len(problems) >= 5:
             problems.append(f"(c) {name}: ... (first 5 shown)")
