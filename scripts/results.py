@@ -19,7 +19,8 @@ and the figures beside them (scenario1_*.png, drawn by scripts/plot.py from the 
 --check fails (exit 1) when docs/results.md is stale: (a) assembling it from the stored data
 gives another file; (b) the nominal runs, re-run, give other tables; (c) the shard of
 each Monte-Carlo document whose per-run records are stored (`--shard 1/20`: run i draws from
-generators seeded by (seed, i) alone), re-run, gives other records or another configuration. The uuvsim binary: --uuvsim, else $UUVSIM, else build/release/apps/uuvsim.
+generators seeded by (seed, i) alone), re-run, gives other records or another
+configuration. The uuvsim binary: --uuvsim, else $UUVSIM, else build/release/apps/uuvsim.
 """
 import argparse
 import json
