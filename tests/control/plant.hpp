@@ -11,7 +11,7 @@ namespace uuvtrack_test {
 
 /// Six components from doubles, or from a translational and a rotational value (the helper
 /// the library's presets use).
-using uuvtrack::detail::vec6;
+using uuvtrack::vec6;
 
 /// A fixed, deterministic sequence of measurements and references for sample k (no plant).
 template <class S>

@@ -16,7 +16,7 @@ using namespace uuvtrack_test;
 namespace {
 
 // Gains written out here on purpose: this test pins its own set, so it does not move when the
-// library defaults (controller_presets.hpp, tuned with scripts/tune.py, docs/tuning.md) change.
+// library defaults (controller_presets.hpp, tuned with scripts/tune.py, docs/lab/tuning.md) change.
 template <class S>
 ControllerParams<S> closedLoopParams(ControllerKind kind) {
   ControllerParams<S> p;
@@ -38,6 +38,8 @@ ControllerParams<S> closedLoopParams(ControllerKind kind) {
   p.dlpid.ki_location = vec6<S>(0.02, 0.1);
   p.dlpid.kp_speed = vec6<S>(800, 100);
   p.dlpid.ki_speed = vec6<S>(800, 500);
+  p.ismc.coupling = CouplingAcceleration::kMeasured;  // eq. (33)-(38) as printed
+  p.trigger.policy = TriggerPolicyParams<S>::paper();
   return p;
 }
 

@@ -37,7 +37,7 @@ Reference<S> scenario1(S t) {
 template <class S>
 ControllerParams<S> testParams(ControllerKind kind) {
   // Explicit gains, not the defaults, so that these unit tests do not move when the defaults
-  // are retuned (docs/tuning.md).
+  // are retuned (docs/lab/tuning.md).
   ControllerParams<S> p;
   p.kind = kind;
   p.ismc.location.alpha1 = vec6<S>(1, 1, 1, 5, 5, 5);
@@ -46,6 +46,8 @@ ControllerParams<S> testParams(ControllerKind kind) {
   p.ismc.speed.alpha1 = vec6<S>(5, 5, 5, 2, 2, 2);
   p.ismc.speed.alpha2 = vec6<S>(25, 25, 25, 10, 10, 10);
   p.ismc.speed.eps = vec6<S>(5, 5, 5, 10, 10, 10);
+  p.ismc.coupling = CouplingAcceleration::kMeasured;  // eq. (33)-(38) as printed
+  p.trigger.policy = TriggerPolicyParams<S>::paper();
   return p;
 }
 

@@ -171,12 +171,12 @@ TEST_CASE("Thrusters: the anti-windup sees the achieved force", "[control][alloc
   params.ismc.anti_windup = AntiWindup::kConditional;
   // The gains of the first default set (docs/equations.md C-8), fixed here so that the
   // surge demand stays where this test needs it when the defaults are retuned.
-  params.ismc.location.alpha1 = detail::vec6<S>(1.9, 13.0);
-  params.ismc.location.alpha2 = detail::vec6<S>(0.456, 22.1);
-  params.ismc.location.eps = detail::vec6<S>(1.5, 2.3);
-  params.ismc.speed.alpha1 = detail::vec6<S>(2.6, 16.0);
-  params.ismc.speed.alpha2 = detail::vec6<S>(2.236, 704.0);
-  params.ismc.speed.eps = detail::vec6<S>(2.7, 2.1);
+  params.ismc.location.alpha1 = vec6<S>(1.9, 13.0);
+  params.ismc.location.alpha2 = vec6<S>(0.456, 22.1);
+  params.ismc.location.eps = vec6<S>(1.5, 2.3);
+  params.ismc.speed.alpha1 = vec6<S>(2.6, 16.0);
+  params.ismc.speed.alpha2 = vec6<S>(2.236, 704.0);
+  params.ismc.speed.eps = vec6<S>(2.7, 2.1);
   const auto setup = heavySetup<S>();
   const auto model = bluerov2HeavyWu2018<S>();
   auto with_thrusters = makeThrusterIsmc(params, model, setup, false);

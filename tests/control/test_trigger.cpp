@@ -328,7 +328,7 @@ TEMPLATE_TEST_CASE("policies: event_at_limit sends the saturated candidate the t
   // threshold 0.06 * 200 + 4 = 16, so only the limit rule fires.
   EventTriggerGate<S, 1> with(constant<S, 1>(0.06), constant<S, 1>(4.0), S(0), policy, S(200));
   EventTriggerGate<S, 1> without(constant<S, 1>(0.06), constant<S, 1>(4.0), S(0),
-                                 uuvtrack::TriggerPolicyParams<S>(), S(200));
+                                 uuvtrack::TriggerPolicyParams<S>::paper(), S(200));
   CHECK(with.limit() == S(200));
   CHECK(without.limit() == S(0));  // the flag is off: no limit events
   for (auto* g : {&with, &without}) g->update(S(0), V1(S(190)));

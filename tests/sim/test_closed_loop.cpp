@@ -46,7 +46,7 @@ Thresholds paperClaims(const char* scenario) {
 // WHAT THE DEFAULT GAINS REACH for every controller (measured with
 // `uuvsim run scenarios/scenario1.yaml scenarios/scenario2.yaml`, then a margin): these catch
 // regressions well inside the paper's claims. EDLISMC's figures move by up to ~20 % with
-// tiny numerical changes (a trigger decision falls the other way, docs/tuning.md), so its
+// tiny numerical changes (a trigger decision falls the other way, docs/lab/tuning.md), so its
 // margin is wider than the time-triggered controllers'.
 struct Reached {
   const char* scenario;
@@ -54,7 +54,7 @@ struct Reached {
   Thresholds t;
 };
 const Reached kReached[] = {
-    // measured S1 EDLISMC (defaults of docs/tuning.md's fourth round): 0.0246 m, 0.0031 rad,
+    // measured S1 EDLISMC (defaults of docs/lab/tuning.md's fourth round): 0.0246 m, 0.0031 rad,
     // 0.0233 m/s, 0.0084 rad/s, 9.5 % triggers; DLISMC 0.0191, 0.0017, 0.0106, 0.0047
     {"scenario1", ControllerKind::kEdlismc, {"", {{0.03, 0.0045, 0.05, 0.015}}, 0.11}},
     {"scenario1", ControllerKind::kDlismc, {"", {{0.025, 0.003, 0.015, 0.007}}, 1.0}},

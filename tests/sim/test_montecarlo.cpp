@@ -330,7 +330,7 @@ TEST_CASE("montecarlo: the default trigger keeps EDLISMC near DLISMC at few upda
   // these first 100 runs show 4 in scenario 1: sampling), with a median of about 11-12 % of the
   // updates. The paper's static rule without limit events, on the same gains, needs far more
   // updates and loses runs. Measured: S1 90 % vs 94 %, median 664; S2 89 % vs 88 %, median 702; the
-  // paper's rule S1 85 % at 925 updates (docs/tuning.md, "The robust search" and "The fourth
+  // paper's rule S1 85 % at 925 updates (docs/lab/tuning.md, "The robust search" and "The fourth
   // round").
   MonteCarloConfig c;
   c.runs = 100;
@@ -351,7 +351,7 @@ TEST_CASE("montecarlo: the default trigger keeps EDLISMC near DLISMC at few upda
     if (std::string(name) == "scenario1") {
       Scenario paper = base;
       auto& trig = paper.controllers[static_cast<std::size_t>(ControllerKind::kEdlismc)].trigger;
-      trig.policy = TriggerPolicyParams<double>();  // static, no limit events
+      trig.policy = TriggerPolicyParams<double>::paper();  // static, no limit events
       MonteCarloConfig ce = c;
       ce.controllers = {ControllerKind::kEdlismc};
       const nlohmann::ordered_json p = runMonteCarlo(paper, ce, Shard{}, 2, false);

@@ -8,8 +8,8 @@
 //
 // The numbers are those of scenarios/bluerov2_helix.yaml (its `controllers.edlismc` gains
 // and trigger, its `thrusters` overrides of the vehicle file's sigma and xi), so that the
-// firmware runs the controller the simulator documents (docs/vehicles.md, "How the gains
-// were found"; `uuvsim run scenarios/bluerov2_helix.yaml` sends 20.0 % of the thruster
+// firmware runs the controller the simulator documents (docs/lab/bluerov2-gains.md: how the gains
+// were found; `uuvsim run scenarios/bluerov2_helix.yaml` sends 20.0 % of the thruster
 // commands). Rates per channel (x y z phi theta psi, u v w p q r):
 //   location: alpha1 = [1.9 1.9 1.9 13 13 13],
 //             alpha2 = [0.456 0.456 0.456 10.304 3.904 4.647],
@@ -22,10 +22,10 @@
 //             min_interval 0 (one period)
 //   thrusters: sigma = 0.02, xi = 0.731 N (per-thruster gate, |u_i - u_held,i| >= sigma |u_i|
 //             + xi on the filtered u_i), direction-preserving scaling (vehicle file)
-// Everything else is ControllerParams' default: T = 0.1 s and tau_max = 200 (the scenario's
-// control_period and thrust_limit), no anti-windup, analytic nu_d_dot, measured coupling
-// accelerations. The simulator starts from defaultControllerParams (coupling none) and reads
-// the file over it; the two agree because the file says `coupling: measured`. The controller's
+//             coupling measured (the file's; the default is none)
+// Everything else is ControllerParams' default, from which the simulator's reader starts too:
+// T = 0.1 s and tau_max = 200 (the scenario's control_period and thrust_limit), no
+// anti-windup, analytic nu_d_dot. The controller's
 // model is the Heavy preset, the numbers of vehicles/bluerov2_heavy.yaml
 // (tests/sim/test_vehicle_files.cpp). The images carry no scenario reader, so the numbers are
 // written out here; tests/sim/test_firmware_scenario.cpp reads the file with the simulator's reader

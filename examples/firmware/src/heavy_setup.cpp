@@ -9,10 +9,9 @@ namespace fw {
 namespace heavy {
 
 /// The configuration of scenarios/bluerov2_helix.yaml (its `controllers.edlismc` section and
-/// its `thrusters` overrides; heavy_controller.hpp lists the numbers). ControllerParams' own
-/// defaults give T = 0.1 s and tau_max = 200 (the scenario's control_period and
-/// thrust_limit; the same values as defaultControllerParams, which also fills the PID
-/// sections this image never runs: 1.4 KB of code).
+/// its `thrusters` overrides; heavy_controller.hpp lists the numbers) over ControllerParams'
+/// defaults (the shipped default: T = 0.1 s and tau_max = 200, the scenario's control_period
+/// and thrust_limit), as the simulator's reader does.
 Config defaultConfig() {
   // Aggregate initialisation from prvalues: the presets are built in place (no copies of
   // the kilobyte-sized parameter sets on the stack).
@@ -34,6 +33,7 @@ Config defaultConfig() {
   g.speed.alpha1 = Gains(kGains[3]);
   g.speed.alpha2 = Gains(kGains[4]);
   g.speed.eps = Gains(kGains[5]);
+  g.coupling = uuvtrack::CouplingAcceleration::kMeasured;  // the file's `coupling: measured`
   // trigger.min_interval: 0, ControllerParams' default (the file's).
   c.controller.trigger.policy.kind = uuvtrack::TriggerPolicy::kFiltered;
   c.controller.trigger.policy.filter_time_constant = 0.034f;

@@ -33,6 +33,8 @@ constexpr Scalar kMaxGain = Scalar(1e12);
 
 /// Per-channel constants of one integral sliding-mode loop (6 channels).
 /// S = alpha1 e + h, h_dot = alpha2 e, h(0) = -alpha1 e(0); reaching term eps sat(S).
+/// The loop on its own has unit constants; the shipped gains of the two loops are the member
+/// initializers of DualLoopIsmcParams.
 template <class Scalar_>
 struct IsmcLoopParams {
   using Scalar = Scalar_;
@@ -90,17 +92,29 @@ inline constexpr EnumTable<AntiWindup, 2> kAntiWindupNames = {{
     {AntiWindup::kConditional, "conditional", paramDoc("hold the integral of a saturated channel")},
 }};
 
-/// The dual-loop integral sliding-mode controller (DLISMC), Sec. 3.2.
+/// The dual-loop integral sliding-mode controller (DLISMC), Sec. 3.2. The member initializers
+/// are the shipped default, tuned for the 0.1 s sampled loop against the Monte-Carlo set
+/// (docs/lab/tuning.md); the paper's Table 2 is the preset table2ControllerParams().
+/// alpha2 = alpha1 K with K the loop's rate [1/s]; per axis u v w p q r (or x y z phi theta psi).
 template <class Scalar_>
 struct DualLoopIsmcParams {
   using Scalar = Scalar_;
-  IsmcLoopParams<Scalar> location;  ///< x y z phi theta psi, eq. (9)-(23)
-  IsmcLoopParams<Scalar> speed;     ///< u v w p q r, eq. (26)-(38)
+  /// x y z phi theta psi, eq. (9)-(23).
+  IsmcLoopParams<Scalar> location{vec6<Scalar>(1.28, 1.28, 1.28, 4.81, 4.81, 3.69),
+                                  vec6<Scalar>(0.2176, 0.2176, 0.2176, 11.3997, 7.9846, 6.1254),
+                                  vec6<Scalar>(1.44, 1.44, 0.8, 2.31, 1.32, 1.33)};
+  /// u v w p q r, eq. (26)-(38). The rotational rates near d2/I: the rotational time constant
+  /// is shorter than the period, so the sampled rate loop has to move most of the way in one
+  /// sample (docs/equations.md C-8).
+  IsmcLoopParams<Scalar> speed{vec6<Scalar>(3.89, 3.89, 3.89, 13.9, 12.8, 12.8),
+                               vec6<Scalar>(2.89027, 2.89027, 1.167, 590.75, 544, 544),
+                               vec6<Scalar>(2, 2, 2, 1.68, 1.46, 1.02)};
   /// Divide the roll row by (1 + K_Q/K_T) (model-based inverse of the actuation, E-2.3).
   /// The paper's eq. (36) does not, leaving the reaction torque to the sliding term.
   bool compensate_reaction_torque = true;
   NuDotDesiredSource nu_d_dot = NuDotDesiredSource::kAnalytic;
-  CouplingAcceleration coupling = CouplingAcceleration::kMeasured;
+  /// The m0 zG terms left out of the speed loop (docs/equations.md D-6); table2 keeps them.
+  CouplingAcceleration coupling = CouplingAcceleration::kNone;
   AntiWindup anti_windup = AntiWindup::kNone;
 
   template <class Self, class V>
@@ -119,14 +133,16 @@ struct DualLoopIsmcParams {
 };
 
 /// Event-trigger gate, eq. (39)-(41): channel i transmits when
-/// |tau_i(t_k) - tau_i(t)| >= sigma_i |tau_i(t)| + xi_i.
+/// |tau_i(t_k) - tau_i(t)| >= sigma_i |tau_i(t)| + xi_i. The member initializers are the
+/// shipped default (the confirmed rule with limit events, docs/equations.md T-3a, T-5); Table 2
+/// of the paper (sigma 0.01, xi 10, the static rule) is the preset table2ControllerParams().
 template <class Scalar_>
 struct EventTriggerParams {
   using Scalar = Scalar_;
-  Vector6<Scalar> sigma =
-      Vector6<Scalar>::Constant(Scalar(0.01));  ///< relative threshold [-], Table 2
-  Vector6<Scalar> xi =
-      Vector6<Scalar>::Constant(Scalar(10));  ///< absolute threshold [N, N m], Table 2
+  Vector6<Scalar> sigma = vec6<Scalar>(0.03, 0.02);  ///< relative threshold [-], eq. (39)
+  /// Absolute threshold [N, N m], eq. (39); Table 2's xi = 10 on the moments would allow
+  /// 0.05 rad/s of rate error (docs/equations.md E-3).
+  Vector6<Scalar> xi = vec6<Scalar>(7.33, 7.33, 4.68, 0.681, 0.71, 0.8);
   Scalar min_interval = Scalar(0);     ///< minimum inter-event time per channel [s] (0: one period)
   TriggerPolicyParams<Scalar> policy;  ///< the rule: static (paper), dynamic, filtered or confirmed
 
@@ -143,13 +159,15 @@ struct EventTriggerParams {
   }
 };
 
-/// Single-loop PID on the pose error, tau = J(eta)^T u_eta (Sec. 5.1, [28]).
+/// Single-loop PID on the pose error, tau = J(eta)^T u_eta (Sec. 5.1, [28]). The paper gives
+/// no gains; the member initializers were found by scripts/tune_baselines.py against the
+/// nominal claims of both paper scenarios (docs/equations.md E-5).
 template <class Scalar_>
 struct PidParams {
   using Scalar = Scalar_;
-  Vector6<Scalar> kp = Vector6<Scalar>::Zero();  ///< [N/m, N m/rad]
-  Vector6<Scalar> ki = Vector6<Scalar>::Zero();  ///< [N/(m s), N m/(rad s)]
-  Vector6<Scalar> kd = Vector6<Scalar>::Zero();  ///< [N s/m, N m s/rad]
+  Vector6<Scalar> kp = vec6<Scalar>(2110.0, 535.0);  ///< [N/m, N m/rad]
+  Vector6<Scalar> ki = vec6<Scalar>(353.0, 2490.0);  ///< [N/(m s), N m/(rad s)]
+  Vector6<Scalar> kd = vec6<Scalar>(753.0, 34.6);    ///< [N s/m, N m s/rad]
 
   template <class Self, class V>
   static void describe(Self& p, V& v) {
@@ -159,14 +177,15 @@ struct PidParams {
   }
 };
 
-/// Dual-loop PID (Sec. 5.1, [29]): location PI to nu_d, speed PI to tau.
+/// Dual-loop PID (Sec. 5.1, [29]): location PI to nu_d, speed PI to tau. Gains as for
+/// PidParams: scripts/tune_baselines.py (the paper gives none).
 template <class Scalar_>
 struct DualLoopPidParams {
   using Scalar = Scalar_;
-  Vector6<Scalar> kp_location = Vector6<Scalar>::Zero();  ///< [1/s]
-  Vector6<Scalar> ki_location = Vector6<Scalar>::Zero();  ///< [1/s^2]
-  Vector6<Scalar> kp_speed = Vector6<Scalar>::Zero();     ///< [N s/m, N m s/rad]
-  Vector6<Scalar> ki_speed = Vector6<Scalar>::Zero();     ///< [N/m, N m/rad]
+  Vector6<Scalar> kp_location = vec6<Scalar>(0.204, 2.49);     ///< [1/s]
+  Vector6<Scalar> ki_location = vec6<Scalar>(0.0136, 0.00866);  ///< [1/s^2]
+  Vector6<Scalar> kp_speed = vec6<Scalar>(1420.0, 65.5);       ///< [N s/m, N m s/rad]
+  Vector6<Scalar> ki_speed = vec6<Scalar>(8610.0, 494.0);      ///< [N/m, N m/rad]
 
   template <class Self, class V>
   static void describe(Self& p, V& v) {
@@ -196,7 +215,9 @@ constexpr ControllerSections sectionsUsedBy(ControllerKind kind) {
   return {false, false, false, false};
 }
 
-/// Everything one controller instance needs.
+/// Everything one controller instance needs. `ControllerParams<S>{}` is the shipped default
+/// (every section filled, `kind` selects which one runs); named presets are functions that
+/// return one (controller_presets.hpp: table2ControllerParams, the paper's Table 2).
 template <class Scalar_>
 struct ControllerParams {
   using Scalar = Scalar_;

@@ -32,4 +32,18 @@ enum BodyDof : int { kU = 0, kV = 1, kW = 2, kP = 3, kQ = 4, kR = 5 };
 /// Number of degrees of freedom.
 inline constexpr int kDof = 6;
 
+/// The six-vector (a, b, c, d, e, f) in Scalar: member initializers and presets.
+template <class Scalar>
+inline Vector6<Scalar> vec6(double a, double b, double c, double d, double e, double f) {
+  Vector6<Scalar> v;
+  v << Scalar(a), Scalar(b), Scalar(c), Scalar(d), Scalar(e), Scalar(f);
+  return v;
+}
+/// One value on the three translational channels, another on the three rotational ones.
+template <class Scalar>
+inline Vector6<Scalar> vec6(double translational, double rotational) {
+  return vec6<Scalar>(translational, translational, translational, rotational, rotational,
+                      rotational);
+}
+
 }  // namespace uuvtrack

@@ -71,9 +71,11 @@ class EventTriggerGate {
 
   /// sigma_i in [0, 1) [-], xi_i >= 0 [units of tau], min_interval >= 0 [s], the policy as
   /// validated by validate(ControllerParams) (assumed valid), limit > 0 the actuator limit
-  /// of policy.event_at_limit [units of tau] (0: no limit events).
+  /// of policy.event_at_limit [units of tau] (0: no limit events). Without a policy the gate
+  /// is the paper's, eq. (39)-(41) (TriggerPolicyParams::paper()). Controllers build their
+  /// gates with control/controller_gate.hpp, from the trigger section of their parameters.
   EventTriggerGate(const VecN& sigma, const VecN& xi, Scalar min_interval = Scalar(0),
-                   const TriggerPolicyParams<Scalar>& policy = TriggerPolicyParams<Scalar>(),
+                   const TriggerPolicyParams<Scalar>& policy = TriggerPolicyParams<Scalar>::paper(),
                    Scalar limit = Scalar(0))
       : sigma_(sigma),
         xi_(xi),

@@ -38,18 +38,28 @@ inline constexpr EnumTable<TriggerPolicy, 4> kTriggerPolicyNames = {{
      paramDoc("the static rule held with one sign at confirm_samples samples in a row")},
 }};
 
-/// Parameters of the policy, the same for every channel of a gate.
+/// Parameters of the policy, the same for every channel of a gate. The member initializers
+/// are the shipped default (the confirmed rule over 2 samples, with limit events); paper()
+/// is the rule of eq. (39)-(41) as printed.
 template <class Scalar_>
 struct TriggerPolicyParams {
   using Scalar = Scalar_;
-  TriggerPolicy kind = TriggerPolicy::kStatic;
+  TriggerPolicy kind = TriggerPolicy::kConfirmed;
   Scalar theta = Scalar(1);   ///< dynamic: weight of the static margin [-], > 0
   Scalar lambda = Scalar(1);  ///< dynamic: decay rate of the internal variable [1/s], > 0
   Scalar filter_time_constant = Scalar(0.3);  ///< filtered: low-pass time constant [s]
   /// Every policy: an event also when the candidate sits at the actuator limit and the held
   /// value is not that candidate (docs/equations.md T-5; not in the paper).
-  bool event_at_limit = false;
+  bool event_at_limit = true;
   Scalar confirm_samples = Scalar(2);  ///< confirmed: samples in a row [-], >= 1
+
+  /// The paper's rule, eq. (39)-(41): static, no limit events.
+  static constexpr TriggerPolicyParams paper() {
+    TriggerPolicyParams p{};
+    p.kind = TriggerPolicy::kStatic;
+    p.event_at_limit = false;
+    return p;
+  }
 
   template <class Self, class V>
   static void describe(Self& p, V& v) {
