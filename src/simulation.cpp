@@ -169,35 +169,30 @@ class PaperModelController final : public SimController {
 };
 
 /// The general model, six force channels: the ISMC kinds with GeneralModel in the speed
-/// loop behind the per-DoF gate; PID and DLPID need no model (the facade).
+/// loop behind the library's six-channel gate (GatedController, as on the paper's model);
+/// PID and DLPID need no model (the facade).
 class GeneralModelController final : public SimController {
  public:
   using Law = DualLoopIsmc<double, GeneralModel<double>>;
   GeneralModelController(const ControllerParams<double>& p, const GeneralVehicleParams<double>& m)
-      : kind_(p.kind),
-        law_(p, GeneralModel<double>(m), ClipActuation<double>(p.tau_max)),
-        gate_(triggered() ? p.trigger.sigma : Vec6(Vec6::Zero()),
-              triggered() ? p.trigger.xi : Vec6(Vec6::Zero()),
-              triggered() ? p.trigger.min_interval : 0.0,
-              triggered() ? p.trigger.policy : TriggerPolicyParams<double>()),
+      : ismc_(isIsmc(p.kind)),
+        law_(p, p.kind == ControllerKind::kEdlismc, GeneralModel<double>(m),
+             ClipActuation<double>(p.tau_max)),
         other_(p) {}
   const Vec6& update(double t, const Vec6& eta, const Vec6& nu,
                      const Reference<double>& ref) override {
-    if (!ismc()) return other_.update(t, eta, nu, ref);
-    return law_.update(t, eta, nu, ref, gate_);
+    return ismc_ ? law_.update(t, eta, nu, ref) : other_.update(t, eta, nu, ref);
   }
   const ControllerStatus<double>& status() const override {
-    return ismc() ? law_.status() : other_.status();
+    return ismc_ ? law_.status() : other_.status();
   }
 
  private:
-  bool ismc() const {
-    return kind_ == ControllerKind::kEdlismc || kind_ == ControllerKind::kDlismc;
+  static bool isIsmc(ControllerKind kind) {
+    return kind == ControllerKind::kEdlismc || kind == ControllerKind::kDlismc;
   }
-  bool triggered() const { return kind_ == ControllerKind::kEdlismc; }
-  ControllerKind kind_;
-  Law law_;
-  EventTriggerGate<double, 6> gate_;
+  bool ismc_;
+  GatedController<Law> law_;
   Controller<double> other_;
 };
 

@@ -5,7 +5,7 @@ uuvtrack_add_test(NAME test_sim
   SOURCES test_trajectory.cpp test_plant.cpp test_plant_restart.cpp test_scenario.cpp test_closed_loop.cpp test_cli.cpp
           test_badinput.cpp test_faults.cpp test_montecarlo.cpp test_describe.cpp test_erk_plant.cpp
           test_vehicle_files.cpp test_current.cpp test_waypoints.cpp test_sensors.cpp
-          test_feasibility.cpp test_missions.cpp
+          test_feasibility.cpp test_missions.cpp test_gate_paths.cpp
   LABELS sim
   LIBS uuvsim_core)
 add_dependencies(test_sim uuvsim)
@@ -21,7 +21,7 @@ uuvtrack_add_test(NAME test_sim_firmware
   LIBS uuvsim_core)
 target_include_directories(test_sim_firmware PRIVATE ${PROJECT_SOURCE_DIR}/examples/firmware/src)
 
-# scripts/tune.py spread (docs/tuning.md, "The third round"): identical copies of the default
+# scripts/tune.py spread (docs/lab/tuning.md, "The third round"): identical copies of the default
 # point give identical nominal totals on both scenarios (the simulator is deterministic, so
 # a spread of moved copies measures the trigger's chaos, not run-to-run noise), and every
 # copy runs. Standard-library Python only; skipped without an interpreter. find_program, not

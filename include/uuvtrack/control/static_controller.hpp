@@ -4,6 +4,7 @@
 /// chosen at compile time (StaticController<Scalar, Kind>): the pieces the run-time facade
 /// Controller<Scalar> is built from, and what firmware that needs only one kind links.
 #include "uuvtrack/control/controller_base.hpp"
+#include "uuvtrack/control/controller_gate.hpp"
 #include "uuvtrack/control/controller_params.hpp"
 #include "uuvtrack/control/dual_loop_ismc.hpp"
 #include "uuvtrack/control/dual_loop_pid.hpp"
@@ -30,10 +31,11 @@ struct ControlLawOf<Scalar, ControllerKind::kDlpid> {
 template <class Scalar, ControllerKind K>
 using ControlLaw = typename ControlLawOf<Scalar, K>::type;
 
-/// A control law (DualLoopIsmc, Pid or DualLoopPid) behind an EventTriggerGate: with
-/// event_triggered the gate has params.trigger's thresholds (EDLISMC); otherwise sigma = xi
-/// = 0 and min_interval = 0, so every accepted sample transmits every channel and
-/// triggerStatus() counts the samples. The status is the law's own (no copy).
+/// A control law (DualLoopIsmc, Pid or DualLoopPid) behind the six-channel gate of
+/// makeDofGate(): with event_triggered the gate has params.trigger's thresholds, dwell,
+/// policy and limit events at params.tau_max (EDLISMC); otherwise every accepted sample
+/// transmits every channel and triggerStatus() counts the samples. The status is the law's
+/// own (no copy).
 template <class Law>
 class GatedController {
  public:
@@ -42,13 +44,12 @@ class GatedController {
   using Gate = EventTriggerGate<Scalar, 6>;
 
   /// params assumed validated (validate(const ControllerParams&)); params.kind is not read.
-  GatedController(const ControllerParams<Scalar>& params, bool event_triggered)
-      : law_(params),
-        gate_(event_triggered ? params.trigger.sigma : Vec6(Vec6::Zero()),
-              event_triggered ? params.trigger.xi : Vec6(Vec6::Zero()),
-              event_triggered ? params.trigger.min_interval : Scalar(0),
-              event_triggered ? params.trigger.policy : TriggerPolicyParams<Scalar>(),
-              params.tau_max) {}
+  /// law_args: what Law's constructor takes after params (e.g. the model and the actuation
+  /// of DualLoopIsmc<Scalar, GeneralModel<Scalar>>); the law is built in place.
+  template <class... LawArgs>
+  GatedController(const ControllerParams<Scalar>& params, bool event_triggered,
+                  const LawArgs&... law_args)
+      : law_(params, law_args...), gate_(makeDofGate(params, event_triggered)) {}
 
   /// The next update() is a first sample (every channel transmits); counters to zero.
   void reset() {

@@ -13,6 +13,7 @@
 #include "uuvtrack/allocation/thruster_setup.hpp"
 #include "uuvtrack/control/actuation.hpp"
 #include "uuvtrack/control/controller_base.hpp"
+#include "uuvtrack/control/controller_gate.hpp"
 #include "uuvtrack/control/controller_params.hpp"
 #include "uuvtrack/control/dual_loop_ismc.hpp"
 #include "uuvtrack/core/types.hpp"
@@ -68,7 +69,10 @@ class ThrusterController {
 
   /// law constructed by the caller (its gains, model and actuation); the allocator assumed
   /// ok(); trigger: params.trigger of the controller (thresholds per DoF, min_interval and
-  /// policy for both modes); setup: sigma, xi, trigger mode and saturation method.
+  /// policy for both modes); setup: sigma, xi, trigger mode and saturation method. Both gates
+  /// come from controller_gate.hpp: the per-DoF gate as every six-channel controller's
+  /// (limit events at params.tau_max); the per-thruster gate has no limit events (a
+  /// thruster's forward and reverse limits differ).
   template <int K>
   ThrusterController(const Law& law, const ControllerParams<Scalar>& params,
                      const ThrusterSetup<Scalar, N, K>& setup, bool event_triggered)
@@ -87,14 +91,10 @@ class ThrusterController {
         method_(kFixed ? SaturationMethod::kScale : setup.allocation),
         mode_(kFixed ? ThrusterTrigger::kPerThruster : setup.trigger),
         event_triggered_(event_triggered),
-        thruster_gate_(VecN::Constant(event_triggered ? setup.sigma : Scalar(0)),
-                       VecN::Constant(event_triggered ? setup.xi : Scalar(0)),
-                       event_triggered ? params.trigger.min_interval : Scalar(0),
-                       event_triggered ? params.trigger.policy : TriggerPolicyParams<Scalar>()),
-        dof_gate_(event_triggered ? params.trigger.sigma : Vec6(Vec6::Zero()),
-                  event_triggered ? params.trigger.xi : Vec6(Vec6::Zero()),
-                  event_triggered ? params.trigger.min_interval : Scalar(0),
-                  event_triggered ? params.trigger.policy : TriggerPolicyParams<Scalar>()) {
+        thruster_gate_(makeGate<Scalar, N>(params.trigger, event_triggered,
+                                           VecN::Constant(setup.sigma), VecN::Constant(setup.xi),
+                                           Scalar(0))),
+        dof_gate_(makeDofGate(params, event_triggered)) {
     reset();
   }
 
