@@ -17,6 +17,7 @@
 
 #include "uuvtrack/control/controller.hpp"
 #include "uuvtrack/dynamics/presets/bluerov2_heavy.hpp"
+#include "uuvtrack/dynamics/presets/general_presets.hpp"
 
 namespace uuvtrack::sim {
 
@@ -285,11 +286,11 @@ namespace {
 /// Presets: named starting points a section may name with `preset:` before its own keys.
 /// Vehicle: the paper's Table 1 (vehicles/paper_table1.yaml holds the same numbers).
 inline constexpr std::array<const char*, 1> kVehiclePresets = {"table1"};
-/// General vehicle and thrusters: the BlueROV2 Heavy of dynamics/presets/bluerov2_heavy.hpp
-/// (vehicles/bluerov2_heavy.yaml holds the same numbers with their sources).
-inline constexpr std::array<const char*, 1> kGeneralVehiclePresets = {"bluerov2_heavy"};
-/// Controllers: the tuned default set, and the paper's Table 2 (ISMC kinds only).
-inline constexpr std::array<const char*, 2> kControllerPresets = {"default", "table2"};
+/// General vehicle: the library's registry, kGeneralVehiclePresetNames (the BlueROV2 Heavy,
+/// whose numbers vehicles/bluerov2_heavy.yaml holds with their sources, and Table 1).
+/// Thrusters: the BlueROV2 Heavy's frame and T200s (dynamics/presets/bluerov2_heavy.hpp).
+inline constexpr std::array<const char*, 1> kThrusterPresets = {"bluerov2_heavy"};
+/// Controllers: the library's one registry, kControllerPresetNames (controller_presets.hpp).
 
 /// The values every controller takes from the scenario: its kind (the section it is in),
 /// the control period, the one thrust limit and the controllers' model of the vehicle.
@@ -473,14 +474,13 @@ class ReadVisitor {
   }
   void prepare(GeneralVehicleParams<double>& v) {
     if (yaml_key_ == "controller_model") v = ctx_.sc.general_plant;  // defaults to the plant's
-    if (const Entry* e = take("preset", false)) {
-      choosePreset(*e, kGeneralVehiclePresets);
-      v = bluerov2HeavyWu2018<double>();
-    }
+    if (const Entry* e = take("preset", false))
+      v = generalVehiclePreset<double>(
+          kGeneralVehiclePresetNames[choosePreset(*e, kGeneralVehiclePresetNames)].value);
   }
   void prepare(SimThrusterSetup& t) {
     if (const Entry* e = take("preset", false)) {
-      choosePreset(*e, kGeneralVehiclePresets);
+      choosePreset(*e, kThrusterPresets);
       t = SimThrusterSetup{};
       t.geometry = bluerov2HeavyThrusters<double>();
       t.thruster = t200At16V<double>();
@@ -495,27 +495,31 @@ class ReadVisitor {
   void prepare(ControllerSection<P>& section) {
     ControllerParams<double>& p = section.params;
     const ControllerKind kind = p.kind;
-    if (const Entry* e = take("preset", false); e && choosePreset(*e, kControllerPresets) == 1) {
-      if (kind != ControllerKind::kEdlismc && kind != ControllerKind::kDlismc)
-        ctx_.r.fail(*e, "preset 'table2' exists only for edlismc and dlismc");
-      p = table2ControllerParams<double>();
+    if (const Entry* e = take("preset", false)) {
+      const std::size_t i = choosePreset(*e, kControllerPresetNames);
+      const ControllerPreset preset = kControllerPresetNames[i].value;
+      if (!presetAppliesTo(preset, kind))
+        ctx_.r.fail(*e, std::string("preset '") + kControllerPresetNames[i].name +
+                            "' exists only for edlismc and dlismc");
+      p = controllerPreset<double>(preset, kind);
     }
     p.kind = kind;  // the scenario-wide values follow once the whole file is read
   }
-  std::size_t choosePreset(const Entry& e, const std::array<const char*, 1>& names) {
-    return choosePresetIn(e, names.data(), names.size());
-  }
-  std::size_t choosePreset(const Entry& e, const std::array<const char*, 2>& names) {
-    return choosePresetIn(e, names.data(), names.size());
-  }
-  std::size_t choosePresetIn(const Entry& e, const char* const* names, std::size_t n) {
+  /// The index of the entry's name in `names` (an array of names, or an EnumTable).
+  template <class Names>
+  std::size_t choosePreset(const Entry& e, const Names& names) {
     const std::string s = ctx_.r.string(e);
     std::string all;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (s == names[i]) return i;
-      all += (i ? ", " : "") + std::string(names[i]);
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      if (s == nameOf(names[i])) return i;
+      all += (i ? ", " : "") + std::string(nameOf(names[i]));
     }
     ctx_.r.fail(e, "'" + s + "' is not one of: " + all);
+  }
+  static const char* nameOf(const char* name) { return name; }
+  template <class Enum>
+  static const char* nameOf(const EnumName<Enum>& entry) {
+    return entry.name;
   }
 
   /// The length of a list entry, checked against the capacity of its array.

@@ -37,14 +37,17 @@ ControllerParams<double> controllerParamsFromDict(const py::handle& params,
   // A named starting point before the section's own keys, as in scenario files.
   if (const py::handle preset = reader.take("preset")) {
     const std::string name = py::isinstance<py::str>(preset) ? preset.cast<std::string>() : "";
-    if (name == "table2") {
-      if (kind != ControllerKind::kEdlismc && kind != ControllerKind::kDlismc)
-        reader.fail("preset", "preset 'table2' exists only for edlismc and dlismc");
-      p = table2ControllerParams<double>();
-      p.kind = kind;
-    } else if (name != "default") {
-      reader.fail("preset", "'" + name + "' is not one of: default, table2");
+    const EnumName<ControllerPreset>* entry = nullptr;
+    std::string all;
+    for (const auto& e : kControllerPresetNames) {
+      if (name == e.name) entry = &e;
+      all += (all.empty() ? "" : ", ") + std::string(e.name);
     }
+    if (entry == nullptr) reader.fail("preset", "'" + name + "' is not one of: " + all);
+    if (!presetAppliesTo(entry->value, kind))
+      reader.fail("preset", std::string("preset '") + entry->name +
+                                "' exists only for edlismc and dlismc");
+    p = controllerPreset<double>(entry->value, kind);
   }
   // The scenario-wide values, under their scenario-file names.
   reader.number("control_period", p.period, ControllerParams<double>::periodSpec<double>());

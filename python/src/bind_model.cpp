@@ -17,6 +17,7 @@
 #include "uuvtrack/dynamics/general_model.hpp"
 #include "uuvtrack/dynamics/model.hpp"
 #include "uuvtrack/dynamics/presets/bluerov2_heavy.hpp"
+#include "uuvtrack/dynamics/presets/general_presets.hpp"
 #include "uuvtrack/dynamics/presets/paper_table1.hpp"
 #include "uuvtrack/kinematics/euler_zyx.hpp"
 
@@ -61,10 +62,12 @@ Mat6 jacobian(const Vec6& eta) {
 }
 
 GeneralVehicleParams<double> generalPreset(const std::string& name) {
-  if (name == "bluerov2_heavy") return bluerov2HeavyWu2018<double>();
-  if (name == "paper_table1") return paperTable1General<double>();
-  throw ParameterError("preset: key 'preset': '" + name +
-                       "' is not one of: bluerov2_heavy, paper_table1");
+  std::string all;
+  for (const auto& entry : kGeneralVehiclePresetNames) {
+    if (name == entry.name) return generalVehiclePreset<double>(entry.value);
+    all += (all.empty() ? "" : ", ") + std::string(entry.name);
+  }
+  throw ParameterError("preset: key 'preset': '" + name + "' is not one of: " + all);
 }
 
 GeneralVehicleParams<double> generalParamsOf(const py::object& params) {
