@@ -13,6 +13,7 @@
 #include "uuvtrack/allocation/thruster_setup.hpp"
 #include "uuvtrack/control/controller_params.hpp"
 #include "uuvtrack/control/controller_presets.hpp"
+#include "uuvtrack/control/controller_validation.hpp"
 #include "uuvtrack/core/describe.hpp"
 #include "uuvtrack/core/types.hpp"
 #include "uuvtrack/dynamics/general_params.hpp"

@@ -16,7 +16,7 @@
 
 #include "erk_plant.hpp"
 #include "sensors.hpp"
-#include "uuvtrack/control/controller.hpp"
+#include "kind_controller.hpp"
 #include "uuvtrack/control/thruster_controller.hpp"
 #include "uuvtrack/core/math.hpp"
 #include "uuvtrack/kinematics/euler_zyx.hpp"
@@ -154,7 +154,7 @@ namespace {
 
 using ThrusterVec = Eigen::Matrix<double, kSimThrusters, 1>;
 
-/// The paper's model: the run-time facade Controller<double>, as firmware would use it.
+/// The paper's model: the kind chosen at run time, KindController<double>.
 class PaperModelController final : public SimController {
  public:
   explicit PaperModelController(const ControllerParams<double>& p) : c_(p) {}
@@ -165,18 +165,18 @@ class PaperModelController final : public SimController {
   const ControllerStatus<double>& status() const override { return c_.status(); }
 
  private:
-  Controller<double> c_;
+  KindController<double> c_;
 };
 
 /// The general model, six force channels: the ISMC kinds with GeneralModel in the speed
-/// loop behind the library's six-channel gate (GatedController, as on the paper's model);
-/// PID and DLPID need no model (the facade).
+/// loop behind the six-channel output (as on the paper's model); PID and DLPID need no
+/// model (KindController).
 class GeneralModelController final : public SimController {
  public:
   using Law = DualLoopIsmc<double, GeneralModel<double>>;
   GeneralModelController(const ControllerParams<double>& p, const GeneralVehicleParams<double>& m)
       : ismc_(isIsmc(p.kind)),
-        law_(p, p.kind == ControllerKind::kEdlismc, GeneralModel<double>(m),
+        law_(p, {}, p.kind == ControllerKind::kEdlismc, GeneralModel<double>(m),
              ClipActuation<double>(p.tau_max)),
         other_(p) {}
   const Vec6& update(double t, const Vec6& eta, const Vec6& nu,
@@ -192,27 +192,28 @@ class GeneralModelController final : public SimController {
     return kind == ControllerKind::kEdlismc || kind == ControllerKind::kDlismc;
   }
   bool ismc_;
-  GatedController<Law> law_;
-  Controller<double> other_;
+  Controller<Law, ForceOutput<double>> law_;
+  KindController<double> other_;
 };
 
-/// The general model with thrusters: ThrusterController around the kind's law.
+/// The general model with thrusters: the kind's law in front of the thrusters.
 template <class Law>
 class ThrusterVehicleController final : public SimController {
  public:
-  ThrusterVehicleController(const Law& law, const ControllerParams<double>& p,
-                            const SimThrusterSetup& setup)
-      : c_(law, p, setup, p.kind == ControllerKind::kEdlismc) {}
+  template <class... LawArgs>
+  ThrusterVehicleController(const ControllerParams<double>& p, const SimThrusterSetup& setup,
+                            const LawArgs&... law_args)
+      : c_(p, setup, p.kind == ControllerKind::kEdlismc, law_args...) {}
   const Vec6& update(double t, const Vec6& eta, const Vec6& nu,
                      const Reference<double>& ref) override {
     c_.update(t, eta, nu, ref);
-    return c_.thrusterStatus().tau_sent;
+    return c_.outputStatus().tau_sent;
   }
   const ControllerStatus<double>& status() const override { return c_.status(); }
-  const SimThrusterStatus* thrusters() const override { return &c_.thrusterStatus(); }
+  const SimThrusterStatus* thrusters() const override { return &c_.outputStatus(); }
 
  private:
-  ThrusterController<Law, kSimThrusters> c_;
+  ThrusterController<Law, kSimThrusters, kSimCurvePoints> c_;
 };
 
 }  // namespace
@@ -225,20 +226,18 @@ std::unique_ptr<SimController> makeController(const Scenario& sc, ControllerKind
     return std::make_unique<GeneralModelController>(p, sc.general_controller_model);
   switch (kind) {
     case ControllerKind::kPid:
-      return std::make_unique<ThrusterVehicleController<Pid<double>>>(Pid<double>(p), p,
-                                                                      sc.thrusters);
+      return std::make_unique<ThrusterVehicleController<Pid<double>>>(p, sc.thrusters);
     case ControllerKind::kDlpid:
-      return std::make_unique<ThrusterVehicleController<DualLoopPid<double>>>(
-          DualLoopPid<double>(p), p, sc.thrusters);
+      return std::make_unique<ThrusterVehicleController<DualLoopPid<double>>>(p, sc.thrusters);
     case ControllerKind::kEdlismc:
     case ControllerKind::kDlismc:
       break;
   }
   using Law = ThrusterIsmc<double, kSimThrusters>;
-  const Law law(p, GeneralModel<double>(sc.general_controller_model),
-                AllocatedActuation<double, kSimThrusters>(sc.thrusters.allocator(), p.tau_max,
-                                                          sc.thrusters.allocation));
-  return std::make_unique<ThrusterVehicleController<Law>>(law, p, sc.thrusters);
+  return std::make_unique<ThrusterVehicleController<Law>>(
+      p, sc.thrusters, GeneralModel<double>(sc.general_controller_model),
+      AllocatedActuation<double, kSimThrusters>(sc.thrusters.allocator(), p.tau_max,
+                                                sc.thrusters.allocation));
 }
 
 namespace {
@@ -296,7 +295,6 @@ RunResult runWith(const Scenario& sc, ControllerKind kind, const RunOptions& opt
   plant.setCurrent(&current);
   res.has_current = current.active();
   std::array<int, kSimThrusters> thruster_saturated{};
-  Vec6 tau_sent_prev = Vec6::Zero();
 
   Vec12 x;
   x << sc.eta0, sc.nu0;
@@ -321,14 +319,8 @@ RunResult runWith(const Scenario& sc, ControllerKind kind, const RunOptions& opt
     const Vec6 tau = ctrl.update(t, eta_m, nu_m, ref);
     const ControllerStatus<double>& st = ctrl.status();
     const SimThrusterStatus* ts = ctrl.thrusters();
-    // With thrusters a DoF counts as triggered when its sent force changed.
-    std::array<bool, 6> dof_triggered = st.triggered;
-    if (ts) {
-      for (int i = 0; i < 6; ++i)
-        dof_triggered[static_cast<std::size_t>(i)] =
-            !st.input_rejected && (k == 0 || tau(i) != tau_sent_prev(i));
-      tau_sent_prev = tau;
-    }
+    // With thrusters a DoF counts as triggered when its sent force changed (ThrusterOutput).
+    const std::array<bool, 6>& dof_triggered = st.triggered;
 
     SampleRow row;
     row.t = t;

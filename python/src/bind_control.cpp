@@ -1,4 +1,5 @@
-// uuvtrack.Controller: the run-time facade Controller<double> with its parameters as a dict.
+// uuvtrack.Controller: the run-time choice of kind, KindController<double> (src/), with its
+// parameters as a dict.
 #include <array>
 #include <string>
 
@@ -10,7 +11,7 @@
 #include "bindings.hpp"
 #include "params.hpp"
 #include "scenario.hpp"
-#include "uuvtrack/control/controller.hpp"
+#include "kind_controller.hpp"
 
 namespace uuvtrack::python {
 
@@ -80,19 +81,22 @@ py::dict controllerParamsToDict(const ControllerParams<double>& p) {
 
 namespace {
 
-/// Controller<double> and the parameters it was built from.
+/// KindController<double> (the kind chosen at run time) and the parameters it was built
+/// from.
 class PyController {
  public:
-  explicit PyController(const ControllerParams<double>& p) : ctrl_(p) {}
+  explicit PyController(const ControllerParams<double>& p) : params_(p), ctrl_(p) {}
 
   Vec6 update(double t, const Vec6& eta, const Vec6& nu, const Reference<double>& ref) {
     return ctrl_.update(t, eta, nu, ref);
   }
   void reset() { ctrl_.reset(); }
-  const Controller<double>& get() const { return ctrl_; }
+  const KindController<double>& get() const { return ctrl_; }
+  const ControllerParams<double>& params() const { return params_; }
 
  private:
-  Controller<double> ctrl_;
+  ControllerParams<double> params_;
+  KindController<double> ctrl_;
 };
 
 template <std::size_t N, class T>
@@ -102,9 +106,9 @@ py::list listOf(const std::array<T, N>& a) {
   return l;
 }
 
-py::dict statusDict(const Controller<double>& c) {
+py::dict statusDict(const KindController<double>& c) {
   const ControllerStatus<double>& s = c.status();
-  const EventTriggerStatus<double, 6>& tr = c.triggerStatus();
+  const EventTriggerStatus<double, 6>& tr = c.outputStatus();
   py::dict d;
   d["tau_computed"] = Vec6(s.tau_computed);
   d["tau_sent"] = Vec6(s.tau_sent);
@@ -205,7 +209,7 @@ void bindControl(py::module_& m) {
           "The latest update(): tau_computed, tau_sent, nu_d, sliding variables, trigger and "
           "saturation flags, trigger counts and intervals.")
       .def_property_readonly(
-          "params", [](const PyController& c) { return controllerParamsToDict(c.get().params()); },
+          "params", [](const PyController& c) { return controllerParamsToDict(c.params()); },
           "The parameters as a dict (every key, defaults filled in).")
       .def_property_readonly("kind", [](const PyController& c) {
         return std::string(controllerKindName(c.get().kind()));

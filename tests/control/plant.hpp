@@ -3,6 +3,7 @@
 // fixed-step RK4 (0.01 s substeps) over each control period with the thrust held.
 #include <cmath>
 
+#include "kind_controller.hpp"
 #include "uuvtrack/control/controller.hpp"
 #include "uuvtrack/dynamics/model.hpp"
 #include "uuvtrack/kinematics/euler_zyx.hpp"
@@ -104,7 +105,7 @@ struct RunResult {
 
 /// Runs `controller` on the plant for `duration` s with the reference `ref(t)`.
 template <class S, class RefFn>
-inline RunResult runClosedLoop(uuvtrack::Controller<S>& controller, const uuvtrack::Model<S>& plant,
+inline RunResult runClosedLoop(uuvtrack::KindController<S>& controller, const uuvtrack::Model<S>& plant,
                                PlantState<S> x, RefFn ref, S duration, S late,
                                S disturbance_scale) {
   RunResult res;

@@ -8,6 +8,7 @@
 #include <type_traits>
 
 #include "plant.hpp"
+#include "kind_controller.hpp"
 #include "uuvtrack/control/controller.hpp"
 
 using namespace uuvtrack;
@@ -52,7 +53,7 @@ template <class S>
 void checkRun(ControllerKind kind, bool trajectory, const Bounds& b) {
   const ControllerParams<S> p = closedLoopParams<S>(kind);
   REQUIRE(validate(p).ok);
-  Controller<S> c(p);
+  KindController<S> c(p);
   const Model<S> plant(p.model);
   PlantState<S> x;
   x.eta = vec6<S>(1.0, -1.0, 0.5, 0.1, 0.05, 0.2);  // 1.5 m and 0.2 rad off
@@ -108,13 +109,13 @@ TEMPLATE_TEST_CASE("closed loop: EDLISMC transmits less than DLISMC", "[control]
   unsigned counts[2] = {0, 0};
   const ControllerKind kinds[2] = {ControllerKind::kEdlismc, ControllerKind::kDlismc};
   for (int i = 0; i < 2; ++i) {
-    Controller<S> c(closedLoopParams<S>(kinds[i]));
+    KindController<S> c(closedLoopParams<S>(kinds[i]));
     const Model<S> plant(c.params().model);
     PlantState<S> x;
     x.eta = vec6<S>(1.0, -1.0, 0.5, 0.1, 0.05, 0.2);
     runClosedLoop(
         c, plant, x, [](S t) { return slowTrajectory(t); }, S(100), S(20), S(0.5));
-    for (int j = 0; j < 6; ++j) counts[i] += c.triggerStatus().count[static_cast<std::size_t>(j)];
+    for (int j = 0; j < 6; ++j) counts[i] += c.outputStatus().count[static_cast<std::size_t>(j)];
   }
   CHECK(counts[1] == 6000u);  // 1000 samples x 6 channels
   CHECK(counts[0] < counts[1] / 2u);
@@ -126,7 +127,7 @@ TEMPLATE_TEST_CASE("the default parameters validate and converge (every kind)", 
   for (int k = 0; k < 4; ++k) {
     const ControllerParams<S> p = defaultControllerParams<S>(static_cast<ControllerKind>(k));
     REQUIRE(validate(p).ok);
-    Controller<S> c(p);
+    KindController<S> c(p);
     const Model<S> plant(p.model);
     PlantState<S> x;
     x.eta = vec6<S>(1.0, -1.0, 0.5, 0.1, 0.05, 0.2);

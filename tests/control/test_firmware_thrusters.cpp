@@ -1,8 +1,8 @@
 // The 8-thruster firmware controller (examples/firmware/src/heavy_controller.hpp) on the host:
 // its configuration is valid in full (the image validates only what a caller may change),
-// the compile-time variant it uses (ThrusterVariant::kPerThrusterScale) gives the numbers of
-// the run-time ThrusterController bit for bit, and its float step follows the double one
-// within float tolerance over a few seconds of a closed loop.
+// the image's construction (fw::heavy::build: the law built in place from parts in static
+// storage) gives the numbers of makeThrusterIsmc bit for bit, and its float step follows the
+// double one within float tolerance over a few seconds of a closed loop.
 #include <cmath>
 #include <cstring>
 
@@ -19,9 +19,6 @@
 namespace {
 
 using namespace uuvtrack;
-
-constexpr ThrusterVariant kRunTime = ThrusterVariant::kRunTime;
-constexpr ThrusterVariant kFixed = ThrusterVariant::kPerThrusterScale;
 
 /// The firmware configuration in scalar S (float values, cast: the same numbers).
 template <class S>
@@ -45,13 +42,9 @@ Cast<S> castConfig(const fw::heavy::Config& c) {
   return r;
 }
 
-template <ThrusterVariant V, class S>
-ThrusterController<ThrusterIsmc<S, 8, V>, 8, V> make(const Cast<S>& c, bool event_triggered) {
-  using Law = ThrusterIsmc<S, 8, V>;
-  using Act = typename Law::Speed::Actuation;
-  const Law law(c.params, GeneralModel<S>(c.vehicle),
-                Act(c.setup.allocator(), c.params.tau_max, c.setup.allocation));
-  return ThrusterController<Law, 8, V>(law, c.params, c.setup, event_triggered);
+template <class S>
+ThrusterController<ThrusterIsmc<S, 8>, 8, 14> make(const Cast<S>& c, bool event_triggered) {
+  return makeThrusterIsmc(c.params, c.vehicle, c.setup, event_triggered);
 }
 
 Reference<double> helixRef(double t) {
@@ -70,7 +63,7 @@ TEST_CASE("Firmware thrusters: the configuration is valid in full", "[control][f
   INFO(full.field);
   CHECK(full.ok);
   CHECK(fw::heavy::validateTunable(c).ok);
-  // The compile-time variant is what the setup asks for.
+  // The image runs the per-thruster gate with direction-preserving scaling.
   CHECK(c.thrusters.trigger == ThrusterTrigger::kPerThruster);
   CHECK(c.thrusters.allocation == SaturationMethod::kScale);
   // A bad tunable field is named with its prefix.
@@ -84,7 +77,7 @@ TEST_CASE("Firmware thrusters: the configuration is valid in full", "[control][f
   CHECK(std::strcmp(fw::heavy::validate(bad).field, "controller.ismc.location.alpha1") == 0);
 }
 
-TEST_CASE("Firmware thrusters: float step follows double, fixed variant equals run-time",
+TEST_CASE("Firmware thrusters: float step follows double, the image's build equals the factory",
           "[control][firmware]") {
   const fw::heavy::Config c = fw::heavy::defaultConfig();
   const Cast<double> cd = castConfig<double>(c);
@@ -93,9 +86,10 @@ TEST_CASE("Firmware thrusters: float step follows double, fixed variant equals r
   // cannot make float and double send different commands) and event-triggered (compared
   // before the gate, u_computed).
   for (bool event_triggered : {false, true}) {
-    auto dbl = make<kRunTime>(cd, event_triggered);
-    auto dbl_fixed = make<kFixed>(cd, event_triggered);
-    auto flt = make<kFixed>(cf, event_triggered);
+    auto dbl = make<double>(cd, event_triggered);
+    auto flt = make<float>(cf, event_triggered);
+    fw::StaticInstance<fw::heavy::Controller> slot;
+    fw::heavy::Controller& image = fw::heavy::build(slot, c, event_triggered);
     const GeneralModel<double> plant(cd.vehicle);
     const auto B = cd.setup.geometry.matrix();
     Vector6<double> eta, nu = Vector6<double>::Zero();
@@ -105,17 +99,16 @@ TEST_CASE("Firmware thrusters: float step follows double, fixed variant equals r
       const double t = 0.1 * k;
       const Reference<double> ref = helixRef(t);
       const auto u = dbl.update(t, eta, nu, ref);
-      const auto u_fixed = dbl_fixed.update(t, eta, nu, ref);
       Reference<float> ref_f;
       ref_f.eta_d = ref.eta_d.cast<float>();
       ref_f.eta_d_dot = ref.eta_d_dot.cast<float>();
       ref_f.eta_d_ddot = ref.eta_d_ddot.cast<float>();
-      flt.update(static_cast<float>(t), eta.cast<float>(), nu.cast<float>(), ref_f);
-      // Bit for bit: the compile-time variant is the same computation.
-      CHECK(u_fixed == u);
-      CHECK(dbl_fixed.thrusterStatus().sent == dbl.thrusterStatus().sent);
-      const Eigen::Matrix<double, 8, 1> uc = dbl.thrusterStatus().u_computed;
-      const Eigen::Matrix<double, 8, 1> ucf = flt.thrusterStatus().u_computed.cast<double>();
+      const auto u_f = flt.update(static_cast<float>(t), eta.cast<float>(), nu.cast<float>(), ref_f);
+      // Bit for bit: the image's construction is the factory's controller.
+      CHECK(image.update(static_cast<float>(t), eta.cast<float>(), nu.cast<float>(), ref_f) == u_f);
+      CHECK(image.outputStatus().sent == flt.outputStatus().sent);
+      const Eigen::Matrix<double, 8, 1> uc = dbl.outputStatus().u_computed;
+      const Eigen::Matrix<double, 8, 1> ucf = flt.outputStatus().u_computed.cast<double>();
       max_du = std::max(max_du, (uc - ucf).cwiseAbs().maxCoeff());
       max_u = std::max(max_u, uc.cwiseAbs().maxCoeff());
       // The double closed loop: the plant driven by B u_sent (Euler, 1 ms).

@@ -1,7 +1,9 @@
 // Explicit instantiation of every controller class for float and double, so that every
 // member compiles under the project's warning flags.
+#include "kind_controller.hpp"
 #include "uuvtrack/control/controller.hpp"
 #include "uuvtrack/control/static_controller.hpp"
+#include "uuvtrack/control/thruster_controller.hpp"
 #include "uuvtrack/guidance/trajectory.hpp"
 #include "uuvtrack/guidance/waypoints.hpp"
 
@@ -20,20 +22,28 @@ template class Pid<float>;
 template class Pid<double>;
 template class DualLoopPid<float>;
 template class DualLoopPid<double>;
-template class Controller<float>;
-template class Controller<double>;
+template class KindController<float>;
+template class KindController<double>;
 template class ControllerBase<DualLoopIsmc<float>, float>;
 template class ControllerBase<DualLoopIsmc<double>, double>;
 template class ControllerBase<Pid<float>, float>;
 template class ControllerBase<Pid<double>, double>;
 template class ControllerBase<DualLoopPid<float>, float>;
 template class ControllerBase<DualLoopPid<double>, double>;
-template class GatedController<DualLoopIsmc<float>>;
-template class GatedController<DualLoopIsmc<double>>;
-template class GatedController<Pid<float>>;
-template class GatedController<Pid<double>>;
-template class GatedController<DualLoopPid<float>>;
-template class GatedController<DualLoopPid<double>>;
+template class Controller<DualLoopIsmc<float>, ForceOutput<float>>;
+template class Controller<DualLoopIsmc<double>, ForceOutput<double>>;
+template class Controller<Pid<float>, ForceOutput<float>>;
+template class Controller<Pid<double>, ForceOutput<double>>;
+template class Controller<DualLoopPid<float>, ForceOutput<float>>;
+template class Controller<DualLoopPid<double>, ForceOutput<double>>;
+template class ForceOutput<float>;
+template class ForceOutput<double>;
+template class ThrusterOutput<float, 8, 14>;
+template class ThrusterOutput<double, 6, 3>;
+template class AllocatedActuation<float, 8>;
+template class Controller<ThrusterIsmc<float, 8>, ThrusterOutput<float, 8, 14>>;
+template class Controller<ThrusterIsmc<double, 6>, ThrusterOutput<double, 6, 3>>;
+template class Controller<Pid<float>, ThrusterOutput<float, 8, 14>>;
 template class StaticController<float, ControllerKind::kEdlismc>;
 template class StaticController<double, ControllerKind::kEdlismc>;
 template class StaticController<float, ControllerKind::kDlismc>;

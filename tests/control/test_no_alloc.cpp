@@ -18,6 +18,7 @@ std::atomic<long> g_eigen_assert_failures{0};
 #include <cstdlib>
 #include <new>
 
+#include "kind_controller.hpp"
 #include "uuvtrack/control/controller.hpp"
 #include "uuvtrack/control/static_controller.hpp"
 
@@ -74,7 +75,7 @@ TEMPLATE_TEST_CASE("no heap allocation in any update()", "[control][trigger]", f
     p.ismc.anti_windup = AntiWindup::kConditional;  // every branch
     p.ismc.nu_d_dot =
         (kind % 2 == 0) ? NuDotDesiredSource::kAnalytic : NuDotDesiredSource::kBackwardDifference;
-    Controller<S> c(p);
+    KindController<S> c(p);
     DualLoopIsmc<S> ismc(p);
     Pid<S> pid(p);
     DualLoopPid<S> dlpid(p);
@@ -82,10 +83,10 @@ TEMPLATE_TEST_CASE("no heap allocation in any update()", "[control][trigger]", f
     StaticController<S, ControllerKind::kDlismc> s_dlismc(p);
     StaticController<S, ControllerKind::kPid> s_pid(p);
     StaticController<S, ControllerKind::kDlpid> s_dlpid(p);
-    GatedController<DualLoopIsmc<S>> gated(p, true);
+    Controller<DualLoopIsmc<S>, ForceOutput<S>> gated(p, {}, true);
     DualLoopIsmc<S> ismc_gated(p);
     EventTriggerGate<S, 6> gate(p.trigger.sigma, p.trigger.xi, S(0.2));
-    EventTriggerGate<S, 6> law_gate(p.trigger.sigma, p.trigger.xi, S(0.2));
+    ForceOutput<S> law_output(p, {}, true);
     TriggerPolicyParams<S> dynamic_policy, filtered_policy;
     dynamic_policy.kind = TriggerPolicy::kDynamic;
     filtered_policy.kind = TriggerPolicy::kFiltered;
@@ -113,7 +114,7 @@ TEMPLATE_TEST_CASE("no heap allocation in any update()", "[control][trigger]", f
       s_pid.update(t, eta, nu, ref);
       s_dlpid.update(t, eta, nu, ref);
       gated.update(t, eta, nu, ref);
-      ismc_gated.update(t, eta, nu, ref, law_gate);  // a law behind the caller's gate
+      ismc_gated.update(t, eta, nu, ref, law_output);  // a law in front of the caller's output
       gate.update(t, c.status().tau_computed);
       dynamic_gate.update(t, c.status().tau_computed);
       filtered_gate.update(t, c.status().tau_computed);

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <limits>
 
+#include "kind_controller.hpp"
 #include "uuvtrack/control/controller.hpp"
 
 #include "plant.hpp"
@@ -31,7 +32,7 @@ TEMPLATE_TEST_CASE("NaN / inf inputs: output held, reported, integrators untouch
     for (int bad = 0; bad < 4; ++bad) {  // NaN in eta, inf in nu, NaN in eta_d_dot, t backwards
       INFO("kind " << kind << " bad " << bad);
       const ControllerParams<S> p = robustnessParams<S>(static_cast<ControllerKind>(kind));
-      Controller<S> a(p), b(p);  // a sees the bad sample at k = 3, b never does
+      KindController<S> a(p), b(p);  // a sees the bad sample at k = 3, b never does
       Vector6<S> eta, nu, tau_a, tau_b;
       Reference<S> ref;
       for (int k = 0; k < 6; ++k) {
@@ -62,7 +63,7 @@ TEMPLATE_TEST_CASE("NaN / inf inputs: output held, reported, integrators untouch
         CHECK(tau_a == tau_b);
       }
       CHECK(a.status().rejected_samples == 1u);
-      CHECK(a.triggerStatus().count == b.triggerStatus().count);
+      CHECK(a.outputStatus().count == b.outputStatus().count);
       CHECK(tau_a.cwiseAbs().maxCoeff() > S(1));  // the law did produce something
     }
   }
@@ -70,17 +71,17 @@ TEMPLATE_TEST_CASE("NaN / inf inputs: output held, reported, integrators untouch
 
 TEMPLATE_TEST_CASE("a rejected first sample outputs zeros", "[control]", float, double) {
   using S = TestType;
-  Controller<S> c(defaultControllerParams<S>(ControllerKind::kEdlismc));
+  KindController<S> c(defaultControllerParams<S>(ControllerKind::kEdlismc));
   Vector6<S> eta = Vector6<S>::Zero(), nu = Vector6<S>::Zero();
   eta(0) = std::numeric_limits<S>::quiet_NaN();
   const Vector6<S> out = c.update(S(0), eta, nu, Reference<S>());
   CHECK(out == Vector6<S>::Zero());
   CHECK(c.status().input_rejected);
-  CHECK(c.triggerStatus().count[0] == 0u);
+  CHECK(c.outputStatus().count[0] == 0u);
   eta(0) = S(2);  // the next valid sample is a first sample: transmits, S = 0
   c.update(S(0.1), eta, nu, Reference<S>());
   CHECK_FALSE(c.status().input_rejected);
-  CHECK(c.triggerStatus().count[0] == 1u);
+  CHECK(c.outputStatus().count[0] == 1u);
   CHECK(c.status().s_location.cwiseAbs().maxCoeff() == S(0));
   CHECK(c.status().tau_sent(0) < S(0));  // pushes back towards x = 0
 }
@@ -89,7 +90,7 @@ TEMPLATE_TEST_CASE("status: gimbal-lock flag and saturation flags", "[control]",
   using S = TestType;
   ControllerParams<S> p = defaultControllerParams<S>(ControllerKind::kPid);
   p.cos_theta_min = S(0.1);
-  Controller<S> c(p);
+  KindController<S> c(p);
   Vector6<S> eta = Vector6<S>::Zero();
   eta(0) = S(5);    // 5 m off in x: 7500 N from Kp, clipped
   eta(4) = S(1.5);  // cos 1.5 = 0.07 < 0.1

@@ -8,6 +8,7 @@
 #include <type_traits>
 
 #include "plant.hpp"
+#include "kind_controller.hpp"
 #include "uuvtrack/control/controller.hpp"
 #include "uuvtrack/control/static_controller.hpp"
 
@@ -138,7 +139,7 @@ void checkSameAsFacade() {
   ControllerParams<S> p = defaultControllerParams<S>(K);
   p.ismc.anti_windup = AntiWindup::kConditional;
   p.tau_max = S(100);  // clips at the start
-  Controller<S> facade(p);
+  KindController<S> facade(p);
   StaticController<S, K> fixed(p);
   const Model<S> plant(p.model);
   PlantState<S> xa, xb;
@@ -152,8 +153,8 @@ void checkSameAsFacade() {
     const Vector6<S> tau_a = facade.update(t, xa.eta, xa.nu, r);
     const Vector6<S> tau_b = fixed.update(t, xb.eta, xb.nu, r);
     same = same && tau_a == tau_b && sameStatus(facade.status(), fixed.status()) &&
-           facade.triggerStatus().count == fixed.triggerStatus().count &&
-           facade.triggerStatus().triggered == fixed.triggerStatus().triggered;
+           facade.outputStatus().count == fixed.outputStatus().count &&
+           facade.outputStatus().triggered == fixed.outputStatus().triggered;
     for (bool s : fixed.status().saturated) saturated += s ? 1 : 0;
     integrate(plant, xa, t, p.period, tau_a, S(0.5));
     integrate(plant, xb, t, p.period, tau_b, S(0.5));
@@ -161,11 +162,11 @@ void checkSameAsFacade() {
   CHECK(same);
   CHECK(xa.eta == xb.eta);
   CHECK(xa.nu == xb.nu);
-  CHECK(facade.triggerStatus().min_interval == fixed.triggerStatus().min_interval);
-  CHECK(facade.triggerStatus().max_interval == fixed.triggerStatus().max_interval);
+  CHECK(facade.outputStatus().min_interval == fixed.outputStatus().min_interval);
+  CHECK(facade.outputStatus().max_interval == fixed.outputStatus().max_interval);
   CHECK(saturated > 0);  // the clipping path was exercised
   std::uint32_t events = 0;
-  for (std::uint32_t c : fixed.triggerStatus().count) events += c;
+  for (std::uint32_t c : fixed.outputStatus().count) events += c;
   if (K == ControllerKind::kEdlismc)
     CHECK(events < 6u * 300u);  // the gate held some samples
   else
@@ -177,8 +178,8 @@ void checkSameAsFacade() {
 static_assert(kReportsControllerStatus<DualLoopIsmc<float>>, "status() shape");
 static_assert(kReportsControllerStatus<Pid<double>>, "status() shape");
 static_assert(kReportsControllerStatus<DualLoopPid<float>>, "status() shape");
-static_assert(kReportsControllerStatus<Controller<double>>, "status() shape");
-static_assert(kReportsControllerStatus<GatedController<Pid<float>>>, "status() shape");
+static_assert(kReportsControllerStatus<KindController<double>>, "status() shape");
+static_assert(kReportsControllerStatus<Controller<Pid<float>, ForceOutput<float>>>, "status() shape");
 static_assert(kReportsControllerStatus<StaticController<float, ControllerKind::kEdlismc>>,
               "status() shape");
 static_assert(kReportsControllerStatus<StaticController<double, ControllerKind::kDlpid>>,
@@ -193,9 +194,9 @@ static_assert(
     std::is_same<StaticController<double, ControllerKind::kDlpid>::Law, DualLoopPid<double>>::value,
     "DLPID law");
 static_assert(sizeof(StaticController<float, ControllerKind::kEdlismc>) <
-                  sizeof(Controller<float>) - sizeof(Pid<float>) - sizeof(DualLoopPid<float>),
+                  sizeof(KindController<float>) - sizeof(Pid<float>) - sizeof(DualLoopPid<float>),
               "StaticController<kEdlismc> holds no PID");
-static_assert(std::is_base_of<GatedController<DualLoopIsmc<float>>,
+static_assert(std::is_base_of<Controller<DualLoopIsmc<float>, ForceOutput<float>>,
                               StaticController<float, ControllerKind::kDlismc>>::value,
               "EDLISMC and DLISMC share their base");
 
@@ -226,10 +227,10 @@ TEMPLATE_TEST_CASE("guard: a rejected sample holds the last command, resume is b
     checkGuard<DualLoopPid<S>>(make, p.period);
     checkRejectedFirst<DualLoopPid<S>>(make);
   }
-  SECTION("GatedController, event-triggered") {
+  SECTION("Controller<DualLoopIsmc, ForceOutput>, event-triggered") {
     const ControllerParams<S> p = params<S>(ControllerKind::kEdlismc);
-    auto make = [&p] { return GatedController<DualLoopIsmc<S>>(p, true); };
-    checkGuard<GatedController<DualLoopIsmc<S>>>(make, p.period);
+    auto make = [&p] { return Controller<DualLoopIsmc<S>, ForceOutput<S>>(p, {}, true); };
+    checkGuard<Controller<DualLoopIsmc<S>, ForceOutput<S>>>(make, p.period);
   }
   SECTION("StaticController, every kind") {
     checkStaticGuard<S, ControllerKind::kEdlismc>();
@@ -241,9 +242,9 @@ TEMPLATE_TEST_CASE("guard: a rejected sample holds the last command, resume is b
     for (ControllerKind kind : kKinds) {
       INFO("kind " << controllerKindName(kind));
       const ControllerParams<S> p = params<S>(kind);
-      auto make = [&p] { return Controller<S>(p); };
-      checkGuard<Controller<S>>(make, p.period);
-      checkRejectedFirst<Controller<S>>(make);
+      auto make = [&p] { return KindController<S>(p); };
+      checkGuard<KindController<S>>(make, p.period);
+      checkRejectedFirst<KindController<S>>(make);
     }
   }
 }
@@ -311,7 +312,7 @@ TEMPLATE_TEST_CASE("status: the same shape for every controller", "[control][sta
   for (ControllerKind kind : kKinds) {
     INFO("kind " << controllerKindName(kind));
     const ControllerParams<S> p = params<S>(kind);
-    Controller<S> c(p);
+    KindController<S> c(p);
     c.update(t, eta, nu, ref);
     const ControllerStatus<S>* law = nullptr;
     if (kind == ControllerKind::kPid)
@@ -321,8 +322,8 @@ TEMPLATE_TEST_CASE("status: the same shape for every controller", "[control][sta
     else
       law = &c.dualLoopIsmc().status();
     CHECK(&c.status() == law);
-    CHECK(c.status().triggered == c.triggerStatus().triggered);
-    for (std::size_t i = 0; i < 6; ++i) CHECK(c.triggerStatus().count[i] == 1u);
+    CHECK(c.status().triggered == c.outputStatus().triggered);
+    for (std::size_t i = 0; i < 6; ++i) CHECK(c.outputStatus().count[i] == 1u);
     CHECK(c.status().s_location == Vector6<S>::Zero());  // S_0 = 0 for the ISMC too
     sample(3, eta, nu, ref);
     c.update(p.period, eta, nu, ref);

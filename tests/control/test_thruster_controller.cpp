@@ -95,40 +95,40 @@ TEMPLATE_TEST_CASE("ThrusterController: per-thruster gate, held commands and B u
 
   // First sample: every thruster gets a command.
   const auto u0 = c.update(S(0), zero, zero, ref);
-  for (bool b : c.thrusterStatus().sent) CHECK(b);
-  for (auto n : c.thrusterStatus().commands) CHECK(n == 1u);
-  const Vector6<S> tau0 = c.allocator().B() * u0;
-  CHECK(static_cast<double>((c.thrusterStatus().tau_sent - tau0).norm()) <=
+  for (bool b : c.outputStatus().sent) CHECK(b);
+  for (auto n : c.outputStatus().commands) CHECK(n == 1u);
+  const Vector6<S> tau0 = c.output().allocator().B() * u0;
+  CHECK(static_cast<double>((c.outputStatus().tau_sent - tau0).norm()) <=
         tol<S>() * (1 + static_cast<double>(tau0.norm())));
 
   // Same state a period later: the law moves a little, below sigma |u| + xi on every
   // thruster, so nothing is sent and the commands are held bit for bit.
   const auto u1 = c.update(S(0.1), zero, zero, ref);
   int sent = 0;
-  for (bool b : c.thrusterStatus().sent) sent += b ? 1 : 0;
+  for (bool b : c.outputStatus().sent) sent += b ? 1 : 0;
   for (int i = 0; i < 8; ++i) {
     const bool small_move =
-        std::abs(static_cast<double>(c.thrusterStatus().u_computed(i) - u0(i))) <
-        0.1 * std::abs(static_cast<double>(c.thrusterStatus().u_computed(i))) + 2.0;
+        std::abs(static_cast<double>(c.outputStatus().u_computed(i) - u0(i))) <
+        0.1 * std::abs(static_cast<double>(c.outputStatus().u_computed(i))) + 2.0;
     if (small_move) CHECK(u1(i) == u0(i));
   }
   CHECK(sent <= 8);
   // Zeno-free: at most one command per thruster per sample.
-  for (auto n : c.thrusterStatus().commands) CHECK(n <= 2u);
+  for (auto n : c.outputStatus().commands) CHECK(n <= 2u);
 
   // A rejected sample changes nothing.
   Vector6<S> bad = zero;
   bad(0) = std::numeric_limits<S>::quiet_NaN();
-  const auto held = c.thrusterStatus().u_sent;
+  const auto held = c.outputStatus().u_sent;
   c.update(S(0.2), bad, zero, ref);
   CHECK(c.status().input_rejected);
-  for (bool b : c.thrusterStatus().sent) CHECK_FALSE(b);
-  CHECK(c.thrusterStatus().u_sent == held);
+  for (bool b : c.outputStatus().sent) CHECK_FALSE(b);
+  CHECK(c.outputStatus().u_sent == held);
 
   // reset(): a first sample again.
   c.reset();
   c.update(S(0), zero, zero, ref);
-  for (auto n : c.thrusterStatus().commands) CHECK(n == 1u);
+  for (auto n : c.outputStatus().commands) CHECK(n == 1u);
 }
 
 TEMPLATE_TEST_CASE("ThrusterController: per-DoF gate allocates only what it sends",
@@ -145,20 +145,20 @@ TEMPLATE_TEST_CASE("ThrusterController: per-DoF gate allocates only what it send
   pose(2) = S(2);
   const Reference<S> ref = holdAt(pose);
   const auto u0 = c.update(S(0), zero, zero, ref);
-  const Vector6<S> u0_copy_tau = c.thrusterStatus().tau_sent;
+  const Vector6<S> u0_copy_tau = c.outputStatus().tau_sent;
   for (int k = 1; k < 5; ++k) {
     Vector6<S> eta = zero;
     eta(2) = S(0.1) * S(k);
     const auto u = c.update(S(0.1) * S(k), eta, zero, ref);
     CHECK(u == u0);
-    for (bool b : c.thrusterStatus().sent) CHECK_FALSE(b);
+    for (bool b : c.outputStatus().sent) CHECK_FALSE(b);
   }
-  CHECK(c.thrusterStatus().tau_sent == u0_copy_tau);
+  CHECK(c.outputStatus().tau_sent == u0_copy_tau);
 
   // Time-triggered (event_triggered false): every thruster at every sample.
   auto tt = makeThrusterIsmc(params, bluerov2HeavyWu2018<S>(), setup, false);
   for (int k = 0; k < 3; ++k) tt.update(S(0.1) * S(k), zero, zero, ref);
-  for (auto n : tt.thrusterStatus().commands) CHECK(n == 3u);
+  for (auto n : tt.outputStatus().commands) CHECK(n == 3u);
 }
 
 TEST_CASE("Thrusters: the anti-windup sees the achieved force", "[control][allocation]") {
@@ -203,7 +203,7 @@ TEST_CASE("Thrusters: the anti-windup sees the achieved force", "[control][alloc
   CHECK(law.speed().integral()(0) == h_thr0);                         // held at every sample
   CHECK(std::abs(bound_only.speed().integral()(0) - h_bound0) > 10);  // wound
   // What the law reports as its force is what the thrusters give (B u), within limits.
-  const auto& alloc = with_thrusters.allocator();
+  const auto& alloc = with_thrusters.output().allocator();
   const Vector6<S> Bu = alloc.B() * law.speed().actuation().last().u;
   CHECK((law.tau() - Bu).norm() < 1e-9 * (1 + Bu.norm()));
   CHECK(alloc.withinLimits(law.speed().actuation().last().u));
@@ -213,13 +213,13 @@ TEST_CASE("Thrusters: a PID law behind the allocation", "[control][allocation]")
   using S = double;
   auto params = defaultControllerParams<S>(ControllerKind::kPid);
   const auto setup = heavySetup<S>();
-  ThrusterController<Pid<S>, 8> c(Pid<S>(params), params, setup, false);
+  ThrusterController<Pid<S>, 8, 14> c(params, setup, false);
   Vector6<S> pose = Vector6<S>::Zero();
   pose(1) = 0.01;  // 1 cm of sway error: a small demand, nothing saturates
   const Reference<S> ref = holdAt(pose);
   const Vector6<S> zero = Vector6<S>::Zero();
   c.update(0, zero, zero, ref);
   const Vector6<S> tau = c.law().tau();
-  CHECK((c.thrusterStatus().tau_sent - tau).norm() < 1e-9 * (1 + tau.norm()));
-  for (bool b : c.thrusterStatus().saturated) CHECK_FALSE(b);
+  CHECK((c.outputStatus().tau_sent - tau).norm() < 1e-9 * (1 + tau.norm()));
+  for (bool b : c.outputStatus().saturated) CHECK_FALSE(b);
 }

@@ -1,8 +1,8 @@
 // The six-channel event-trigger gate means the same on every path of the simulator: the
-// paper's model (the Controller facade), the general model without thrusters
-// (GatedController over the general-model law) and the per-DoF gate in front of thrusters
-// all build their gate with makeDofGate() (control/controller_gate.hpp). Checked here by
-// the one rule that used to differ between them: the policy's limit events.
+// paper's model (KindController), the general model without thrusters (Controller<the
+// general-model DualLoopIsmc, ForceOutput>) and the per-DoF gate of ThrusterOutput all
+// build their gate with makeDofGate() (control/controller_gate.hpp). Checked here by the
+// one rule that used to differ between them: the policy's limit events.
 #include <catch2/catch.hpp>
 
 #include <string>

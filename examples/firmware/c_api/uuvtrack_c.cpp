@@ -80,7 +80,7 @@ int uuvtrack_get_status(uuvtrack_status* out) {
   copy6(s.s_location, out->s_location);
   copy6(s.s_speed, out->s_speed);
   for (std::size_t i = 0; i < UUVTRACK_C_DOF; ++i) {
-    out->event_count[i] = c.triggerStatus().count[i];
+    out->event_count[i] = c.outputStatus().count[i];
     out->triggered[i] = s.triggered[i] ? 1u : 0u;
     out->saturated[i] = s.saturated[i] ? 1u : 0u;
   }

@@ -95,7 +95,7 @@ int uuvtrack_thr8_step(float t, const float eta[6], const float nu[6],
   r.eta_d_ddot = toVec6(ref->eta_d_ddot);
   Controller& c = g_controller.get();
   const fw::heavy::VecN& u = fw::heavy::controllerStep(c, t, toVec6(eta), toVec6(nu), r);
-  const auto& s = c.thrusterStatus();
+  const auto& s = c.outputStatus();
   for (int i = 0; i < kN; ++i) {
     if (u_out != nullptr) u_out[i] = u(i);
     if (sent_out != nullptr) sent_out[i] = s.sent[static_cast<std::size_t>(i)] ? 1u : 0u;
@@ -107,7 +107,7 @@ int uuvtrack_thr8_get_status(uuvtrack_thr8_status* out) {
   if (!g_controller.constructed()) return UUVTRACK_ERR_NOT_INITIALISED;
   if (out == nullptr) return UUVTRACK_ERR_ARGUMENT;
   const Controller& c = g_controller.get();
-  const auto& s = c.thrusterStatus();
+  const auto& s = c.outputStatus();
   for (int i = 0; i < kN; ++i) {
     const auto k = static_cast<std::size_t>(i);
     out->u_computed[i] = s.u_computed(i);

@@ -51,15 +51,14 @@ namespace heavy {
 constexpr int kThrusters = 8;
 constexpr int kCurvePoints = 14;
 using Setup = uuvtrack::ThrusterSetup<float, kThrusters, kCurvePoints>;
-// The per-thruster gate and direction-preserving scaling fixed at compile time
-// (ThrusterVariant::kPerThrusterScale): neither the per-DoF gate nor the redistribution is
-// linked.
-constexpr uuvtrack::ThrusterVariant kVariant = uuvtrack::ThrusterVariant::kPerThrusterScale;
-using Law = uuvtrack::ThrusterIsmc<float, kThrusters, kVariant>;
-using Controller = uuvtrack::ThrusterController<Law, kThrusters, kVariant>;
+// The image's controller: the ISMC law on the general model in front of the eight
+// thrusters (Controller<ThrusterIsmc, ThrusterOutput>); the trigger mode and the saturation
+// method are the setup's, chosen at run time.
+using Law = uuvtrack::ThrusterIsmc<float, kThrusters>;
+using Controller = uuvtrack::ThrusterController<Law, kThrusters, kCurvePoints>;
 using Model = uuvtrack::GeneralModel<float>;
-using Actuation = uuvtrack::AllocatedActuation<float, kThrusters, true>;
-using VecN = Controller::VecN;
+using Actuation = uuvtrack::AllocatedActuation<float, kThrusters>;
+using VecN = Controller::Command;
 
 /// Everything the controller is built from: the gains, the controller's model of the
 /// vehicle, the thrusters.

@@ -106,7 +106,7 @@ uuvtrack::ValidationResult validate(const Config& c) {
 /// Builds the controller of a validated configuration in `slot`. The law's parts (model,
 /// actuation with its allocator) are built in static scratch storage first, so no
 /// multi-kilobyte temporary is ever on the stack, and the law itself in place inside the
-/// controller (kInPlaceLaw: no copy of it, and no copy constructor linked).
+/// controller (Controller builds its law from the arguments after the setup: no copy).
 Controller& build(StaticInstance<Controller>& slot, const Config& c, bool event_triggered) {
   static StaticInstance<Model> model;  // trivial: zero-initialised, no guard, no destructor
   static StaticInstance<uuvtrack::Allocator<float, kThrusters>> allocator;
@@ -114,8 +114,7 @@ Controller& build(StaticInstance<Controller>& slot, const Config& c, bool event_
   model.emplace(c.vehicle);
   allocator.emplaceFrom([&] { return c.thrusters.allocator(); });
   actuation.emplace(allocator.get(), c.controller.tau_max, c.thrusters.allocation);
-  return slot.emplace(uuvtrack::kInPlaceLaw, c.controller, c.thrusters, event_triggered,
-                      c.controller, model.get(), actuation.get());
+  return slot.emplace(c.controller, c.thrusters, event_triggered, model.get(), actuation.get());
 }
 
 Plant::Plant(const uuvtrack::GeneralVehicleParams<Scalar>& vehicle,

@@ -41,12 +41,12 @@ namespace {
 using fw::Scalar;
 using fw::Vec6;
 
-// E and D are both DualLoopIsmc behind a gate (D's thresholds zero): one GatedController
+// E and D are both DualLoopIsmc behind the six-channel output (D time-triggered): one Controller
 // type underneath, so run() and the step path are compiled once for both.
 using Edlismc = uuvtrack::StaticController<Scalar, uuvtrack::ControllerKind::kEdlismc>;
 using Dlismc = uuvtrack::StaticController<Scalar, uuvtrack::ControllerKind::kDlismc>;
-using DualLoop = Edlismc::Gated;
-static_assert(std::is_same<DualLoop, Dlismc::Gated>::value, "E and D share the step path");
+using DualLoop = Edlismc::Base;
+static_assert(std::is_same<DualLoop, Dlismc::Base>::value, "E and D share the step path");
 
 fw::StaticInstance<Edlismc> g_edlismc;
 fw::StaticInstance<Dlismc> g_dlismc;
@@ -113,7 +113,7 @@ __attribute__((noinline)) void run(fw_line& line, char tag, DualLoop& controller
   for (int k = 0; k <= fw::kSteps; ++k) {
     const Scalar t = Scalar(k) * fw::kPeriod;
     if (k % fw::kTraceEvery == 0)
-      fw::traceLine(line, tag, t, eta, controller.triggerStatus().count);
+      fw::traceLine(line, tag, t, eta, controller.outputStatus().count);
     if (k == fw::kSteps) break;
 
     const uuvtrack::Reference<Scalar> ref = fw::reference(t);
@@ -136,7 +136,7 @@ __attribute__((noinline)) void run(fw_line& line, char tag, DualLoop& controller
     meter.stop(result.plant, unused);
   }
 
-  const auto& trig = controller.triggerStatus();
+  const auto& trig = controller.outputStatus();
   std::uint32_t events = 0;
   for (std::uint32_t c : trig.count) events += c;
   fw_line_str(&line, "S ");

@@ -71,7 +71,7 @@ __attribute__((noinline)) void run(fw_line& line, char tag, Controller& controll
   for (int k = 0; k <= fw::heavy::kSteps; ++k) {
     const Scalar t = Scalar(k) * fw::heavy::kPeriod;
     if (k % fw::heavy::kTraceEvery == 0)
-      fw::traceLine(line, tag, t, eta, controller.thrusterStatus().commands);
+      fw::traceLine(line, tag, t, eta, controller.outputStatus().commands);
     if (k == fw::heavy::kSteps) break;
 
     const uuvtrack::Reference<Scalar> ref = fw::heavy::reference(t);
@@ -83,7 +83,7 @@ __attribute__((noinline)) void run(fw_line& line, char tag, Controller& controll
     meter.start(k == 1);
     const VecN u = controllerStep(controller, t, eta, nu, ref);
     meter.stop(result.step, result.step_stack);
-    for (bool s : controller.thrusterStatus().saturated) saturated += s ? 1u : 0u;
+    for (bool s : controller.outputStatus().saturated) saturated += s ? 1u : 0u;
     for (bool s : controller.status().saturated) dof_saturated += s ? 1u : 0u;
 
     // The plant over [t_k, t_k+1) with u held.
@@ -93,7 +93,7 @@ __attribute__((noinline)) void run(fw_line& line, char tag, Controller& controll
     meter.stop(result.plant, unused);
   }
 
-  const auto& commands = controller.thrusterStatus().commands;
+  const auto& commands = controller.outputStatus().commands;
   std::uint32_t sent = 0;
   for (std::uint32_t c : commands) sent += c;
   fw_line_str(&line, "S ");

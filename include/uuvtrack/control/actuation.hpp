@@ -45,10 +45,7 @@ class ClipActuation {
 /// when the clip acted on it or, when a thruster limit acted, when |achieved_j| is short of
 /// |demand_j| by more than a relative kShortfall (scaling or redistribution took force from
 /// it) or its sign flipped. The allocation (u, scale) of the latest apply() is kept for the caller.
-/// kScaleOnly: the method is fixed to kScale at compile time (the constructor's method is
-/// not read) and the redistribution code is not linked (firmware); the default false takes
-/// the method at run time.
-template <class Scalar_, int N_, bool kScaleOnly = false>
+template <class Scalar_, int N_>
 class AllocatedActuation {
  public:
   using Scalar = Scalar_;
@@ -65,7 +62,7 @@ class AllocatedActuation {
                      SaturationMethod method = SaturationMethod::kScale)
       : alloc_(allocator),
         tau_max_(tau_max),
-        method_(kScaleOnly ? SaturationMethod::kScale : method) {
+        method_(method) {
     last_.u.setZero();
     last_.achieved.setZero();
   }
@@ -75,7 +72,7 @@ class AllocatedActuation {
     Vec6 clipped;
     std::array<bool, 6> clip{};
     clipThrust(demand, tau_max_, clipped, clip);
-    last_ = kScaleOnly ? alloc_.allocateScaled(clipped) : alloc_.allocate(clipped, method_);
+    last_ = alloc_.allocate(clipped, method_);
     achieved = last_.achieved;
     if (!last_.saturated) {  // B u = the clipped demand to rounding: nothing is short
       saturated = clip;

@@ -1,120 +1,78 @@
 #pragma once
 /// \file
-/// One facade over the four controllers of Sec. 5.1 of Ju et al. 2025 (EDLISMC, DLISMC,
-/// PID, DLPID), so the simulator can pick one by name at run time. No virtual: every
-/// concrete controller is a member and update() dispatches on the kind. Firmware that needs
-/// one kind only uses StaticController<Scalar, K> (static_controller.hpp) instead.
+/// The one composition of a controller: a control law behind an output, chosen by types,
+///
+///     Controller<Law, Output>
+///
+///  - Law: DualLoopIsmc (on the paper's model or Fossen's general model, with clipped or
+///    allocated actuation), Pid or DualLoopPid; every law shares the sample guard of
+///    ControllerBase and reports ControllerStatus;
+///  - Output: ForceOutput (six force channels behind the event-trigger gate) or
+///    ThrusterOutput (allocation to N thrusters, the gate per thruster or per DoF); both
+///    build their gates with makeGate()/makeDofGate() (controller_gate.hpp).
+///
+/// Named compositions: StaticController<Scalar, Kind> (static_controller.hpp, a kind of
+/// Sec. 5.1 on six channels, what the firmware image runs) and ThrusterController<Law, N, K>
+/// with makeThrusterIsmc() (thruster_controller.hpp). A run-time choice of the kind is host
+/// code (the simulator and the Python module), not part of this library.
 #include <array>
-#include <cmath>
-#include <cstdint>
 
-#include "uuvtrack/control/control_common.hpp"
 #include "uuvtrack/control/controller_base.hpp"
 #include "uuvtrack/control/controller_params.hpp"
-#include "uuvtrack/control/controller_presets.hpp"
-#include "uuvtrack/control/controller_validation.hpp"
-#include "uuvtrack/control/dual_loop_ismc.hpp"
-#include "uuvtrack/control/dual_loop_pid.hpp"
-#include "uuvtrack/control/pid.hpp"
-#include "uuvtrack/control/static_controller.hpp"
 #include "uuvtrack/core/types.hpp"
 #include "uuvtrack/guidance/reference.hpp"
-#include "uuvtrack/kinematics/euler_zyx.hpp"
-#include "uuvtrack/trigger/event_trigger_gate.hpp"
 
 namespace uuvtrack {
 
-/// The controller selected by ControllerParams::kind at run time:
-///  - kEdlismc: DualLoopIsmc behind the EventTriggerGate (params.trigger);
-///  - kDlismc:  DualLoopIsmc, every sample transmitted;
-///  - kPid:     Pid;  - kDlpid: DualLoopPid.
-/// Built from the same pieces as StaticController<Scalar, K>: one GatedController per law,
-/// update() dispatches on the kind and status() / triggerStatus() forward the active one's.
-/// The time-triggered kinds run through a gate with sigma = xi = 0, so triggerStatus()
-/// counts every sample for them.
-///
-/// A sample with non-finite eta, nu or reference, or a time not after the previous
-/// accepted sample, is rejected (ControllerBase): status().input_rejected is set, the last
-/// valid command is returned (zeros before the first valid sample), no integrator moves and
-/// the gate is not evaluated (triggered all false). Fixed size, no heap in update().
-template <class Scalar_>
+/// Law behind Output. One control period is update(): the law's sample guard (ControllerBase)
+/// accepts or rejects the sample; an accepted sample's saturated candidate goes to the
+/// output, which decides what is sent; a rejected one sends nothing and changes no state.
+/// status() is the law's ControllerStatus (tau_sent and triggered are the output's: the
+/// force the actuators hold and the force channels that changed); outputStatus() the
+/// output's own counters. Fixed size, no heap, no virtual.
+template <class Law_, class Output_>
 class Controller {
  public:
-  using Scalar = Scalar_;
+  using Law = Law_;
+  using Output = Output_;
+  using Scalar = typename Law::Scalar;
   using Vec6 = Vector6<Scalar>;
+  using Setup = typename Output::Setup;
+  using Command = typename Output::Command;
 
-  /// params assumed validated (validate(const ControllerParams&)).
-  explicit Controller(const ControllerParams<Scalar>& params)
-      : p_(params),
-        ismc_(params, params.kind == ControllerKind::kEdlismc),
-        pid_(params, false),
-        dlpid_(params, false) {}
+  /// params assumed validated (validate(const ControllerParams&)), setup too; params.kind is
+  /// not read. event_triggered: the output's gate applies params.trigger (EDLISMC);
+  /// otherwise every accepted sample is sent. law_args: what Law's constructor takes after
+  /// params (nothing for the paper's model; the model and the actuation for a general-model
+  /// DualLoopIsmc); the law is built in place.
+  template <class... LawArgs>
+  Controller(const ControllerParams<Scalar>& params, const Setup& setup, bool event_triggered,
+             const LawArgs&... law_args)
+      : law_(params, law_args...), output_(params, setup, event_triggered) {}
 
-  /// The next update() is a first sample (surfaces start at zero, integrals at zero, every
-  /// channel transmits); the held command and the counters return to zero.
+  /// The next update() is a first sample (every channel is sent); counters to zero.
   void reset() {
-    ismc_.reset();
-    pid_.reset();
-    dlpid_.reset();
+    law_.reset();
+    output_.reset();
   }
 
-  /// One control period: measured eta [m, rad], nu [m/s, rad/s] and the reference at time
-  /// t [s]. Returns tau_sent [N, N m], to be held until the next call.
-  const Vec6& update(Scalar t, const Vec6& eta, const Vec6& nu, const Reference<Scalar>& ref) {
-    switch (p_.kind) {
-      case ControllerKind::kPid:
-        return pid_.update(t, eta, nu, ref);
-      case ControllerKind::kDlpid:
-        return dlpid_.update(t, eta, nu, ref);
-      case ControllerKind::kEdlismc:
-      case ControllerKind::kDlismc:
-        break;
-    }
-    return ismc_.update(t, eta, nu, ref);
+  /// One control period at time t [s] with the measured eta [m, rad], nu [m/s, rad/s] and
+  /// the reference. Returns the command the actuators hold until the next call: tau_sent
+  /// [N, N m] for ForceOutput, the thrust commands u_sent [N] for ThrusterOutput.
+  const Command& update(Scalar t, const Vec6& eta, const Vec6& nu, const Reference<Scalar>& ref) {
+    law_.update(t, eta, nu, ref, output_);
+    return output_.command();
   }
 
-  /// The active controller's status (the same struct every controller reports).
-  const ControllerStatus<Scalar>& status() const {
-    switch (p_.kind) {
-      case ControllerKind::kPid:
-        return pid_.status();
-      case ControllerKind::kDlpid:
-        return dlpid_.status();
-      case ControllerKind::kEdlismc:
-      case ControllerKind::kDlismc:
-        break;
-    }
-    return ismc_.status();
-  }
-  /// Event counters of every kind; time-triggered kinds count every accepted sample.
-  const EventTriggerStatus<Scalar, 6>& triggerStatus() const {
-    switch (p_.kind) {
-      case ControllerKind::kPid:
-        return pid_.triggerStatus();
-      case ControllerKind::kDlpid:
-        return dlpid_.triggerStatus();
-      case ControllerKind::kEdlismc:
-      case ControllerKind::kDlismc:
-        break;
-    }
-    return ismc_.triggerStatus();
-  }
-  const ControllerParams<Scalar>& params() const { return p_; }
-  ControllerKind kind() const { return p_.kind; }
-
-  /// The concrete controllers, for tests and detailed logging.
-  const DualLoopIsmc<Scalar>& dualLoopIsmc() const { return ismc_.law(); }
-  const Pid<Scalar>& pid() const { return pid_.law(); }
-  const DualLoopPid<Scalar>& dualLoopPid() const { return dlpid_.law(); }
+  const ControllerStatus<Scalar>& status() const { return law_.status(); }
+  const typename Output::Status& outputStatus() const { return output_.status(); }
+  const Command& command() const { return output_.command(); }
+  const Law& law() const { return law_; }
+  const Output& output() const { return output_; }
 
  private:
-  ControllerParams<Scalar> p_;
-  GatedController<DualLoopIsmc<Scalar>> ismc_;
-  GatedController<Pid<Scalar>> pid_;
-  GatedController<DualLoopPid<Scalar>> dlpid_;
+  Law law_;
+  Output output_;
 };
-
-using Controllerf = Controller<float>;
-using Controllerd = Controller<double>;
 
 }  // namespace uuvtrack

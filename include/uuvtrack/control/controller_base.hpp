@@ -10,12 +10,11 @@
 #include "uuvtrack/core/types.hpp"
 #include "uuvtrack/guidance/reference.hpp"
 #include "uuvtrack/kinematics/euler_zyx.hpp"
-#include "uuvtrack/trigger/event_trigger_gate.hpp"
 
 namespace uuvtrack {
 
-/// What one update() did, for logging: the same struct for every controller (DualLoopIsmc,
-/// Pid, DualLoopPid, the StaticController and the Controller facade). Filled at every
+/// What one update() did, for logging: the same struct for every law (DualLoopIsmc, Pid,
+/// DualLoopPid) and every Controller<Law, Output> built on one. Filled at every
 /// update(); a rejected sample only sets input_rejected, counts it and clears triggered,
 /// every other field keeps the last accepted sample's value (zeros before the first).
 template <class Scalar>
@@ -42,7 +41,7 @@ struct ControllerStatus {
 ///  3. Derived::commitCandidate(): advances the law's state and writes tau_computed, nu_d,
 ///     s_location, s_speed and saturated into the status;
 ///  4. the guard's own bookkeeping: attitude flag, time of the sample, and tau_sent (through
-///     an EventTriggerGate, or tau_computed itself when time-triggered).
+///     the controller's output, or tau_computed itself when the law runs on its own).
 ///
 /// A sample failing 1. or 2. is rejected: status().input_rejected is set and counted, the
 /// last valid command is returned (zeros before the first valid sample), triggered is all
@@ -62,7 +61,6 @@ class ControllerBase {
  public:
   using Scalar = Scalar_;
   using Vec6 = Vector6<Scalar>;
-  using Gate = EventTriggerGate<Scalar, 6>;
   using Status = ControllerStatus<Scalar>;
 
   /// The next update() is a first sample; status and counters return to zero.
@@ -92,14 +90,17 @@ class ControllerBase {
     return status_.tau_sent;
   }
 
-  /// The same behind an event-trigger gate: an accepted sample's tau_computed goes through
-  /// gate.update(t, .); returns what the actuators hold (tau_sent). A rejected sample does
-  /// not touch the gate.
+  /// The same in front of an output (ForceOutput, ThrusterOutput: Controller<Law, Output>):
+  /// an accepted sample's tau_computed goes to output.send(t, ., triggered), which returns
+  /// the force the actuators hold (tau_sent); a rejected sample calls output.hold() only.
+  template <class Output>
   const Vec6& update(Scalar t, const Vec6& eta, const Vec6& nu, const Reference<Scalar>& ref,
-                     Gate& gate) {
-    if (!accept(t, eta, nu, ref)) return status_.tau_sent;
-    status_.tau_sent = gate.update(t, status_.tau_computed);
-    status_.triggered = gate.status().triggered;
+                     Output& output) {
+    if (!accept(t, eta, nu, ref)) {
+      output.hold();
+      return status_.tau_sent;
+    }
+    status_.tau_sent = output.send(t, status_.tau_computed, status_.triggered);
     return status_.tau_sent;
   }
 
