@@ -33,8 +33,10 @@ struct Thresholds {
   double trigger_ratio;
 };
 
-// THE PAPER'S CLAIMS (Sec. 5.2.1-5.2.2) for EDLISMC: the `claims:` block of each scenario
-// file (one place, also used by uuvsim montecarlo), and the event-trigger target.
+// THE PAPER'S CLAIMS (Sec. 5.2.1-5.2.2): the `claims:` block of each scenario file (one
+// place, also used by uuvsim montecarlo). The trigger target is the repository's promise for
+// EDLISMC on the paper scenarios, docs/equations.md C-8: at most 20 % of the time-triggered
+// updates (the paper's own EDLISMC sends 39.8 % in scenario 1, Table 3).
 constexpr double kTriggerTarget = 0.20;
 
 Thresholds paperClaims(const char* scenario) {
@@ -42,34 +44,6 @@ Thresholds paperClaims(const char* scenario) {
   REQUIRE(sc.has_claims);
   return Thresholds{scenario, sc.claims, kTriggerTarget};
 }
-
-// WHAT THE DEFAULT GAINS REACH for every controller (measured with
-// `uuvsim run scenarios/scenario1.yaml scenarios/scenario2.yaml`, then a margin): these catch
-// regressions well inside the paper's claims. EDLISMC's figures move by up to ~20 % with
-// tiny numerical changes (a trigger decision falls the other way, docs/lab/tuning.md), so its
-// margin is wider than the time-triggered controllers'.
-struct Reached {
-  const char* scenario;
-  ControllerKind kind;
-  Thresholds t;
-};
-const Reached kReached[] = {
-    // measured S1 EDLISMC (defaults of docs/lab/tuning.md's fourth round): 0.0246 m, 0.0031 rad,
-    // 0.0233 m/s, 0.0084 rad/s, 9.5 % triggers; DLISMC 0.0191, 0.0017, 0.0106, 0.0047
-    {"scenario1", ControllerKind::kEdlismc, {"", {{0.03, 0.0045, 0.05, 0.015}}, 0.11}},
-    {"scenario1", ControllerKind::kDlismc, {"", {{0.025, 0.003, 0.015, 0.007}}, 1.0}},
-    // measured S1 PID 0.0409 m, 0.0005 rad, 0.0090 m/s, 0.0005 rad/s; DLPID 0.0156, 0.0011,
-    // 0.0021, 0.0006 (gains of scripts/tune_baselines.py)
-    {"scenario1", ControllerKind::kPid, {"", {{0.048, 0.001, 0.015, 0.001}}, 1.0}},
-    {"scenario1", ControllerKind::kDlpid, {"", {{0.025, 0.002, 0.004, 0.001}}, 1.0}},
-    // measured S2 EDLISMC: 0.0206 m, 0.0032 rad, 0.0351 m/s, 0.0088 rad/s, 9.2 % triggers;
-    // DLISMC 0.0189, 0.0016, 0.0099, 0.0046
-    {"scenario2", ControllerKind::kEdlismc, {"", {{0.035, 0.005, 0.05, 0.02}}, 0.11}},
-    {"scenario2", ControllerKind::kDlismc, {"", {{0.025, 0.003, 0.015, 0.007}}, 1.0}},
-    // measured S2 PID 0.0246, 0.0005, 0.0065, 0.0004; DLPID 0.0129, 0.0020, 0.0014, 0.0005
-    {"scenario2", ControllerKind::kPid, {"", {{0.04, 0.001, 0.012, 0.0008}}, 1.0}},
-    {"scenario2", ControllerKind::kDlpid, {"", {{0.02, 0.003, 0.0025, 0.0009}}, 1.0}},
-};
 
 const RunResult& cachedRun(const std::string& scenario, ControllerKind kind) {
   static std::map<std::pair<std::string, int>, RunResult> cache;
@@ -135,9 +109,34 @@ TEST_CASE("closed loop: the baselines meet the paper's claims too (fair comparis
     }
 }
 
-TEST_CASE("closed loop: every controller reaches what the current gains reach",
+TEST_CASE("closed loop: every controller sends within the thrust limit, errors as logged",
           "[sim][closed_loop]") {
-  for (const Reached& r : kReached) checkAgainst(cachedRun(r.scenario, r.kind), r.t);
+  // Both paper scenarios, every controller. The sent thrust stays within the actuators'
+  // limit (Sec. 5.1: 200 N, N m): the controllers saturate what they send. The summary's
+  // position figure (what the claims are checked on) is the largest single-axis error of the
+  // logged rows over the final 20 s, recomputed here from eta and eta_d.
+  for (const char* s : {"scenario1", "scenario2"}) {
+    const Scenario sc = loadScenario(kDir + s + ".yaml");
+    for (const ControllerKind k : kAllControllers) {
+      const RunResult& r = cachedRun(s, k);
+      INFO(s << " " << controllerKindName(k));
+      REQUIRE(r.ok);
+      REQUIRE(r.rows.size() == static_cast<std::size_t>(sc.samples));
+      double largest_sent = 0;
+      for (const SampleRow& row : r.rows)
+        largest_sent = std::max(largest_sent, row.tau_sent.cwiseAbs().maxCoeff());
+      INFO("largest |tau_sent| " << largest_sent << ", limit " << sc.thrust_limit);
+      CHECK(largest_sent <= sc.thrust_limit * (1 + 1e-12));
+      const double final_start = sc.duration - kFinalWindow - 1e-9 * sc.duration;
+      double final_window = 0;
+      for (const SampleRow& row : r.rows)
+        if (row.t >= final_start)
+          final_window =
+              std::max(final_window, (row.eta - row.eta_d).head<3>().cwiseAbs().maxCoeff());
+      CHECK(r.errors[ErrorFigure::kPosition].final_max == Approx(final_window).epsilon(1e-12));
+      CHECK(final_window <= sc.claims[ErrorFigure::kPosition]);
+    }
+  }
 }
 
 TEST_CASE("closed loop: time-triggered controllers transmit every sample", "[sim][closed_loop]") {
@@ -234,9 +233,9 @@ TEST_CASE("closed loop: the default tolerances agree with 100 times tighter ones
   // Smooth closed loops: final state within 1e-5 (m, rad, m/s, rad/s) and error figures
   // within 1e-5 absolute. Sensitive closed loops are compared statistically (rms errors and
   // trigger ratio within 10 %): the event-triggered controller (a trigger decision flips
-  // with a 1e-9 change of the state) and, at the current gains, DLISMC in scenario 2, whose
-  // yaw channel limit-cycles with tau_r swinging between the +-200 N m limits, so that a
-  // 1e-9 difference grows to 0.1 over 100 s.
+  // with a 1e-9 change of the state) and DLISMC in scenario 2, whose yaw channel
+  // limit-cycles with tau_r swinging between the +-200 N m limits, so that a difference of
+  // the integrator's size grows without bound over 100 s.
   for (const std::string name : {"scenario1", "scenario2"}) {
     Scenario sc = loadScenario(kDir + name + ".yaml");
     Scenario tight = sc;

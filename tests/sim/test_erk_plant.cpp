@@ -203,7 +203,7 @@ TEST_CASE("erk plant: the disturbance's per-period polynomial is within a few ul
       }
     }
   }
-  CHECK(worst <= 3e-16);  // measured 2.1e-16 (the angle-addition form it replaced: 3.2e-16)
+  CHECK(worst <= 3e-16);  // relative to the amplitude: a little over one ulp (2.2e-16)
   // Beyond the span: libm's sin of the whole argument (what Disturbance::evaluate does).
   rhs.beginPeriod(10.0, Vector6<double>::Zero());
   for (const double t : {10.0 + 1.01 * span, 10.0 - 1.01 * span, 17.0})

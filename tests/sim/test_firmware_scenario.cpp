@@ -94,6 +94,9 @@ TEST_CASE("Firmware thrusters: initial state, disturbance and helix are the scen
                        (r_file.eta_d_ddot - r_fw.eta_d_ddot.cast<double>()).cwiseAbs().maxCoeff());
   }
   INFO("max |d_file - d_fw| = " << max_d << ", max |ref_file - ref_fw| = " << max_ref);
-  CHECK(max_d <= 1e-4);    // amplitudes <= 5 N, arguments <= 60 rad in float (measured 1.6e-5)
-  CHECK(max_ref <= 1e-4);  // positions <= 14 m, angles <= 8 rad in float (measured 2e-6)
+  // Bound: float's relative rounding (6e-8) of an argument up to 60 rad, times an amplitude
+  // up to 5 N, is 2e-5 N; positions up to 14 m and the helix's phase up to 8 rad give a few
+  // 1e-6 m. 1e-4 leaves a factor 5 over the larger.
+  CHECK(max_d <= 1e-4);
+  CHECK(max_ref <= 1e-4);
 }

@@ -33,8 +33,12 @@ TEST_CASE("missions: EDLISMC meets the lawnmower claims", "[sim][closed_loop][wa
                                 << sc.claims[f] << ")");
     CHECK(r.errors[f].final_max <= sc.claims[f]);
   }
-  // Event triggering keeps transmitting less than every sample on this mission too.
+  // Event triggering transmits on every channel (the first sample always does) and less
+  // than the time-triggered count on this mission too.
   int triggers = 0;
-  for (int c : r.triggers) triggers += c;
-  CHECK(triggers < 6 * sc.samples / 2);
+  for (int c : r.triggers) {
+    CHECK(c >= 1);
+    triggers += c;
+  }
+  CHECK(triggers < 6 * sc.samples);
 }

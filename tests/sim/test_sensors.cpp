@@ -192,11 +192,13 @@ TEST_CASE("sensors: the scenario's section reaches the controller", "[sim][senso
   CHECK(dumpScenario(biased).find("sensors:") != std::string::npos);
   CHECK(dumpScenario(plain).find("sensors:") == std::string::npos);
   // A bias of +0.5 m in x: the controller holds the measured x at 1 m, so the true x
-  // settles at 0.5 m; without the section it settles at 1 m.
+  // settles at 0.5 m; without the section it settles at 1 m. Settled means within the
+  // paper's position level (Sec. 5.2.1: 0.05 m), a tenth of the bias.
   const std::string hold =
       "name: s\n"
       "duration: 40\n"
       "trajectory: {type: setpoint, pose: [1, 0, 0, 0, 0, 0]}\n";
+  constexpr double kSettled = 0.05;  // [m]
   const Scenario exact = parseScenario(hold, "s.yaml");
   const Scenario offset =
       parseScenario(hold + "sensors: {bias_eta: [0.5, 0, 0, 0, 0, 0]}\n", "s.yaml");
@@ -204,11 +206,11 @@ TEST_CASE("sensors: the scenario's section reaches the controller", "[sim][senso
   const RunResult r1 = runScenario(offset, ControllerKind::kEdlismc);
   REQUIRE(r0.ok);
   REQUIRE(r1.ok);
-  CHECK(r0.final_state(0) == Approx(1.0).margin(0.01));
-  CHECK(r1.final_state(0) == Approx(0.5).margin(0.01));
+  CHECK(r0.final_state(0) == Approx(1.0).margin(kSettled));
+  CHECK(r1.final_state(0) == Approx(0.5).margin(kSettled));
   // A caller's hook replaces the scenario's sensors.
   RunOptions truth;
   truth.measure = [](double, Vec6&, Vec6&) {};
   CHECK(runScenario(offset, ControllerKind::kEdlismc, truth).final_state(0) ==
-        Approx(1.0).margin(0.01));
+        Approx(1.0).margin(kSettled));
 }

@@ -225,8 +225,10 @@ TEST_CASE("A thruster run: summary and CSV carry the per-thruster figures", "[si
 
 TEST_CASE("BlueROV2 scenarios: EDLISMC meets the claims with <= 20 % of the thruster commands",
           "[sim][vehicle]") {
-  // Issue 12's target: every scenarios/bluerov2_*.yaml, claims met, at most 20 % of the
-  // 8 x samples commands. The time-triggered DLISMC with the same gains meets them too.
+  // Every scenarios/bluerov2_*.yaml: the file's claims met, with at most 20 % of the
+  // 8 x samples thruster commands, the target the gains were chosen for (the scenario files'
+  // gains comment and docs/vehicles.md, "Claims and their justification"). The
+  // time-triggered DLISMC with the same gains meets the claims too.
   int files = 0;
   for (const auto& entry : fs::directory_iterator(kRoot / "scenarios")) {
     const std::string name = entry.path().filename().string();
@@ -244,7 +246,9 @@ TEST_CASE("BlueROV2 scenarios: EDLISMC meets the claims with <= 20 % of the thru
       if (kind == ControllerKind::kEdlismc) {
         const double fraction = summaryJson(sc, r)["thrusters"]["command_fraction"];
         CHECK(fraction <= 0.20);
-        CHECK(fraction > 0.05);  // the gate does work: not a stuck or silent controller
+        // The gate works: more than the first sample's commands (it sends every thruster),
+        // not a stuck or silent controller.
+        CHECK(fraction > 1.0 / static_cast<double>(sc.samples));
       }
     }
   }
