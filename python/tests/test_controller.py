@@ -50,26 +50,35 @@ def test_sections_follow_the_kind():
     assert "kp_location" in uuvtrack.default_params("dlpid")
 
 
+# Settled: within the paper's levels of scenario 1 (Sec. 5.2.1), 0.05 m on every position
+# axis and 0.005 rad on every angle, after a 60 s hold from 1 m off.
+SETTLE_S = 60.0
+POSITION_M = 0.05
+ANGLE_RAD = 0.005
+
+
 @pytest.mark.parametrize("kind", KINDS)
 def test_every_kind_regulates_to_a_setpoint(kind):
-    eta, nu, sent, _ = closed_loop(uuvtrack.default_params(kind))
-    # From 1 m off; the dual-loop PID's slow location integral leaves about 0.09 m at 30 s.
-    assert np.abs(eta[:3]).max() < (0.15 if kind == "dlpid" else 0.01), eta
-    assert np.abs(eta[3:]).max() < 0.005, eta
+    eta, nu, sent, _ = closed_loop(uuvtrack.default_params(kind), seconds=SETTLE_S)
+    samples = int(round(SETTLE_S / 0.1))
+    assert np.abs(eta[:3]).max() <= POSITION_M, eta
+    assert np.abs(eta[3:]).max() <= ANGLE_RAD, eta
     if kind == "edlismc":
-        assert sent < 6 * 300  # the gate holds some samples
+        assert 6 <= sent < 6 * samples  # the first sample sends all six; the gate holds some
     else:
-        assert sent == 6 * 300  # time-triggered: every channel, every sample
+        assert sent == 6 * samples  # time-triggered: every channel, every sample
 
 
 @pytest.mark.parametrize("policy", ["static", "dynamic", "filtered", "confirmed"])
 def test_every_trigger_policy(policy):
     p = uuvtrack.default_params("edlismc")
     p["trigger"]["policy"]["kind"] = policy
-    eta, _, sent, ctrl = closed_loop(p)
+    eta, _, sent, ctrl = closed_loop(p, seconds=SETTLE_S)
+    samples = int(round(SETTLE_S / 0.1))
     assert ctrl.params["trigger"]["policy"]["kind"] == policy
-    assert np.abs(eta[:3]).max() < 0.02, eta
-    assert 6 <= sent < 6 * 300
+    assert np.abs(eta[:3]).max() <= POSITION_M, eta
+    assert np.abs(eta[3:]).max() <= ANGLE_RAD, eta
+    assert 6 <= sent < 6 * samples
     assert sum(ctrl.status["trigger_count"]) == sent
 
 

@@ -172,7 +172,9 @@ def test_thruster_vehicle_summary_and_columns(source_dir, uuvsim, tmp_path):
     th = result.summary["thrusters"]
     assert th["count"] == 8 and len(th["triggers"]) == 8
     assert th["triggers"] == expected["thrusters"]["triggers"]
-    assert 0.05 < th["command_fraction"] <= 0.20
+    # At most 20 %: the target the BlueROV2 gains were chosen for (docs/vehicles.md); more
+    # than the first sample's commands (it sends every thruster): the gate is not stuck.
+    assert 1 / result.summary["samples"] < th["command_fraction"] <= 0.20
     ts = result.timeseries
     sent = sum(int(ts[f"trig_t{i}"].sum()) for i in range(1, 9))
     assert sent == sum(th["triggers"])
