@@ -233,9 +233,9 @@ TEST_CASE("closed loop: the default tolerances agree with 100 times tighter ones
   // Smooth closed loops: final state within 1e-5 (m, rad, m/s, rad/s) and error figures
   // within 1e-5 absolute. Sensitive closed loops are compared statistically (rms errors and
   // trigger ratio within 10 %): the event-triggered controller (a trigger decision flips
-  // with a 1e-9 change of the state) and DLISMC in scenario 2, whose yaw channel
-  // limit-cycles with tau_r swinging between the +-200 N m limits, so that a difference of
-  // the integrator's size grows without bound over 100 s.
+  // with a 1e-9 change of the state), and any run whose sent thrust still reaches the limit
+  // in the final 20 s (a channel swinging between the limits turns a difference of the
+  // integrator's size into a different switching sequence).
   for (const std::string name : {"scenario1", "scenario2"}) {
     Scenario sc = loadScenario(kDir + name + ".yaml");
     Scenario tight = sc;
@@ -252,8 +252,14 @@ TEST_CASE("closed loop: the default tolerances agree with 100 times tighter ones
                 << b.errors[ErrorFigure::kPosition].rms << ", steps " << a.solver.steps << " vs "
                 << b.solver.steps);
       CHECK(b.solver.steps > a.solver.steps);
-      const bool sensitive =
-          k == ControllerKind::kEdlismc || (name == "scenario2" && k == ControllerKind::kDlismc);
+      bool at_limit_late = false;
+      for (const SampleRow& row : a.rows)
+        if (row.t >= sc.duration - kFinalWindow &&
+            row.tau_sent.cwiseAbs().maxCoeff() >= sc.thrust_limit * (1 - 1e-12))
+          at_limit_late = true;
+      const bool sensitive = k == ControllerKind::kEdlismc || at_limit_late;
+      INFO("sensitive " << sensitive << " (at the thrust limit in the final window "
+                        << at_limit_late << ")");
       if (sensitive) {
         for (const ErrorFigure f : kAllErrorFigures)
           CHECK(a.errors[f].rms == Approx(b.errors[f].rms).epsilon(0.10));
