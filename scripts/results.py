@@ -13,7 +13,8 @@ The data lives in docs/results/, each file with the command that made it and the
                                 (its summary, and the per-run records of shard 1/20)
   trigger_pareto.json           `scripts/trigger_pareto.py --runs 200` (and trigger_pareto.png)
   performance.json              `scripts/bench.sh` figures (benchmarks; not re-run here)
-  firmware.json                 `scripts/firmware-ci.sh` figures (the Cortex-M4F lane; not re-run here)
+  firmware.json                 `FW_RECORD=1 scripts/firmware-ci.sh` writes it (through
+                                --record-firmware; the Cortex-M4F lane, not re-run here)
 and the figures beside them (scenario1_*.png, drawn by scripts/plot.py from the nominal run).
 
 --check fails (exit 1) when docs/results.md is stale: (a) assembling it from the stored data
@@ -391,6 +392,59 @@ def compare_records(stored, fresh, k, n):
     return problems
 
 
+# ------------------------------------------------------------------ firmware figures
+
+FIRMWARE_KEYS = ("step_max", "step_mean", "stack", "thr8_max", "thr8_mean", "thr8_stack",
+                 "thr8_step_stack", "text_fw", "text_fw_c", "text_thr8", "text_c_thr8",
+                 "budget_text", "budget_step", "budget_stack", "report_text")
+
+
+def record_firmware(pairs):
+    """docs/results/firmware.json from the figures of scripts/firmware-ci.sh (KEY=VALUE)."""
+    f = {}
+    for pair in pairs:
+        key, sep, value = pair.partition("=")
+        if not sep or key not in FIRMWARE_KEYS:
+            raise DataError(f"--record-firmware: '{pair}' is not KEY=VALUE with KEY one of {', '.join(FIRMWARE_KEYS)}")
+        try:
+            f[key] = int(value)
+        except ValueError:
+            raise DataError(f"--record-firmware: {key}: '{value}' is not a whole number")
+    missing = [k for k in FIRMWARE_KEYS if k not in f]
+    if missing:
+        raise DataError(f"--record-firmware: missing {', '.join(missing)}")
+
+    def n(x):
+        return f"{x:,}"
+
+    rows = [
+        ["six channels: float EDLISMC step (location loop + speed loop + gate), instructions",
+         n(f["budget_step"]), f"{n(f['step_max'])} max, {n(f['step_mean'])} mean"],
+        ["six channels: image text", f"{f['budget_text'] // 1024} KiB",
+         f"{n(f['text_fw'])} B ({'within' if f['text_fw'] <= f['report_text'] else 'above'} "
+         f"{f['report_text'] // 1024} KiB; C-facade image {n(f['text_fw_c'])} B)"],
+        ["six channels: stack high-water mark, whole program", f"{f['budget_stack'] // 1024} KiB",
+         f"{n(f['stack'])} B"],
+        ["8 thrusters: float EDLISMC step (loops, allocation, gate), instructions",
+         n(f["budget_step"]), f"{n(f['thr8_max'])} max, {n(f['thr8_mean'])} mean"],
+        ["8 thrusters: image text", f"{f['budget_text'] // 1024} KiB",
+         f"{n(f['text_thr8'])} B (C-facade image {n(f['text_c_thr8'])} B)"],
+        ["8 thrusters: stack high-water mark, whole program", f"{f['budget_stack'] // 1024} KiB",
+         f"{n(f['thr8_stack'])} B (one controller step {n(f['thr8_step_stack'])} B)"],
+    ]
+    doc = {"command": "FW_RECORD=1 scripts/firmware-ci.sh",
+           "machine": "GCC 12.2 arm-none-eabi -O2 -ffp-contract=off, newlib nano, QEMU 7.2 "
+                      "`-M mps2-an386 -cpu cortex-m4 -icount` (instruction counts, not cycles)",
+           "source": "Written by the lane itself; docs/firmware.md explains each budget and how it "
+                     "is measured.",
+           "tables": [{"caption": "Six-channel image (`uuvtrack_fw`, `StaticController<float, "
+                                  "ControllerKind::kEdlismc>`, scenario 1, 1,000 steps) and the "
+                                  "8-thruster BlueROV2 Heavy image (`uuvtrack_fw_thr8`, per-thruster "
+                                  "trigger, the helix of scenarios/bluerov2_helix.yaml).",
+                       "columns": ["budget", "limit", "measured"], "rows": rows}]}
+    write_json(os.path.join(DATA, "firmware.json"), doc)
+
+
 # ------------------------------------------------------------------ main
 
 def main():
@@ -398,6 +452,9 @@ def main():
     mode = ap.add_mutually_exclusive_group()
     mode.add_argument("--assemble", action="store_true", help="docs/results.md from the stored data alone")
     mode.add_argument("--check", action="store_true", help="fail when docs/results.md is stale; writes nothing")
+    mode.add_argument("--record-firmware", nargs="+", metavar="KEY=VALUE",
+                      help="write docs/results/firmware.json from scripts/firmware-ci.sh's figures, "
+                           "then assemble")
     ap.add_argument("--montecarlo", action="store_true", help="re-run the 1000-run Monte-Carlo documents")
     ap.add_argument("--pareto", action="store_true", help="re-run the trigger-policy sweep")
     ap.add_argument("--pareto-runs", type=int, default=200)
@@ -411,7 +468,9 @@ def main():
     try:
         if args.check:
             return check(uuvsim_path(args.uuvsim))
-        if not args.assemble:
+        if args.record_firmware:
+            record_firmware(args.record_firmware)
+        elif not args.assemble:
             sim = uuvsim_path(args.uuvsim)
             make_nominal(sim)
             if args.montecarlo:

@@ -32,16 +32,27 @@ enum BodyDof : int { kU = 0, kV = 1, kW = 2, kP = 3, kQ = 4, kR = 5 };
 /// Number of degrees of freedom.
 inline constexpr int kDof = 6;
 
+/// Inlined wherever it is called, at every optimisation level that firmware uses: the
+/// double-literal arguments of vec6() then fold to Scalar constants, and a float image links
+/// no software double conversion (the firmware lane's symbol check), also in code built
+/// for size (-Os), where the compiler would otherwise keep the call.
+#if defined(__GNUC__)
+#define UUVTRACK_ALWAYS_INLINE [[gnu::always_inline]] inline
+#else
+#define UUVTRACK_ALWAYS_INLINE inline
+#endif
+
 /// The six-vector (a, b, c, d, e, f) in Scalar: member initializers and presets.
 template <class Scalar>
-inline Vector6<Scalar> vec6(double a, double b, double c, double d, double e, double f) {
+UUVTRACK_ALWAYS_INLINE Vector6<Scalar> vec6(double a, double b, double c, double d, double e,
+                                            double f) {
   Vector6<Scalar> v;
   v << Scalar(a), Scalar(b), Scalar(c), Scalar(d), Scalar(e), Scalar(f);
   return v;
 }
 /// One value on the three translational channels, another on the three rotational ones.
 template <class Scalar>
-inline Vector6<Scalar> vec6(double translational, double rotational) {
+UUVTRACK_ALWAYS_INLINE Vector6<Scalar> vec6(double translational, double rotational) {
   return vec6<Scalar>(translational, translational, translational, rotational, rotational,
                       rotational);
 }
