@@ -79,26 +79,25 @@ void checkRun(ControllerKind kind, bool trajectory, const Bounds& b) {
 }  // namespace
 
 TEMPLATE_TEST_CASE("closed loop: EDLISMC converges", "[control]", float, double) {
-  // Measured (float and double): setpoint 0.0023 m / 0.012 rad, trajectory 0.0024 m / 0.012 rad.
+  // The bounds of these four tests guard convergence with this file's own gains (a few times
+  // what they reach), so that they do not move when the library's defaults are retuned.
   checkRun<TestType>(ControllerKind::kEdlismc, false, {0.01, 0.04});
   checkRun<TestType>(ControllerKind::kEdlismc, true, {0.01, 0.04});
 }
 
 TEMPLATE_TEST_CASE("closed loop: DLISMC converges", "[control]", float, double) {
-  // Measured: setpoint 0.0011 m / 0.0014 rad, trajectory 0.0012 m / 0.0014 rad.
   checkRun<TestType>(ControllerKind::kDlismc, false, {0.005, 0.005});
   checkRun<TestType>(ControllerKind::kDlismc, true, {0.005, 0.005});
 }
 
 TEMPLATE_TEST_CASE("closed loop: PID converges", "[control]", float, double) {
-  // Measured: setpoint 0.0046 m / 0.0009 rad, trajectory 0.0062 m / 0.0009 rad.
   checkRun<TestType>(ControllerKind::kPid, false, {0.02, 0.005});
   checkRun<TestType>(ControllerKind::kPid, true, {0.02, 0.005});
 }
 
 TEMPLATE_TEST_CASE("closed loop: DLPID converges", "[control]", float, double) {
-  // Measured: setpoint 0.032 m / 0.0008 rad (the outer PI has poles at -0.1 and -0.2 1/s:
-  // still converging at t = 40-60 s), trajectory (100 s) 0.0083 m / 0.0006 rad.
+  // The outer PI has poles at -0.1 and -0.2 1/s: the setpoint is still converging at
+  // t = 40-60 s, hence its wider position bound.
   checkRun<TestType>(ControllerKind::kDlpid, false, {0.1, 0.005});
   checkRun<TestType>(ControllerKind::kDlpid, true, {0.03, 0.005});
 }
@@ -118,6 +117,7 @@ TEMPLATE_TEST_CASE("closed loop: EDLISMC transmits less than DLISMC", "[control]
     for (int j = 0; j < 6; ++j) counts[i] += c.outputStatus().count[static_cast<std::size_t>(j)];
   }
   CHECK(counts[1] == 6000u);  // 1000 samples x 6 channels
+  // The paper's promise (Table 3: EDLISMC sends 39.8 % of the updates), with room: half.
   CHECK(counts[0] < counts[1] / 2u);
 }
 

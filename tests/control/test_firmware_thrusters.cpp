@@ -125,6 +125,6 @@ TEST_CASE("Firmware thrusters: float step follows double, the image's build equa
     INFO("event_triggered " << event_triggered << ": max |u_float - u_double| = " << max_du
                             << " N of max |u| = " << max_u << " N");
     CHECK(max_u > 1.0);                     // the thrusters do work
-    CHECK(max_du <= 1e-4 * (1.0 + max_u));  // float rounding (measured 4.6e-5 N of 14 N)
+    CHECK(max_du <= 1e-4 * (1.0 + max_u));  // float rounding of the allocation and the loops
   }
 }

@@ -106,7 +106,7 @@ TEMPLATE_TEST_CASE("location loop with an ideal inner loop drives e to zero thro
     eta += dt * eta_dot;
   }
   CHECK(finite);
-  // Measured: 9.5e-6 (double). Bound: 1e-4 (double), 2e-3 (float, rounding of eta += dt ...).
+  // Bound: 1e-4 (double), 2e-3 (float, the rounding of eta += dt eta_dot accumulates).
   CHECK(max_late <= tol<S>(2e-3, 1e-4));
 }
 
