@@ -2,11 +2,12 @@
 //   uuvsim run SCENARIO... [--controller edlismc|dlismc|pid|dlpid|all] [--out DIR]
 //              [--solver scenario|fast]
 //   uuvsim validate SCENARIO...
-//   uuvsim montecarlo SCENARIO --runs N --seed S [--shard I/N] [--out FILE]
-//                     [--controller ...] [--jobs J] [--solver fast|scenario]
+//   uuvsim montecarlo SCENARIO [--shard I/N] [--out FILE] [--jobs J] [OPTION...]
+//                     (the options of MonteCarloConfig::describe: --runs, --seed, ...)
 //   uuvsim merge FILE... --out FILE
 //   uuvsim dump SCENARIO [--json]  (the effective configuration on stdout)
-//   uuvsim params                  (every scenario-file key as a Markdown table)
+//   uuvsim params [--montecarlo]   (every scenario-file key, or montecarlo option, as a
+//                                   Markdown table)
 // Exit codes: 0 ok, 1 a run failed numerically (merge: runs missing), 2 bad input (files,
 // options), 3 an I/O or other error.
 #include <unistd.h>
@@ -21,6 +22,8 @@
 #include <string>
 #include <system_error>
 #include <thread>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -34,6 +37,9 @@
 namespace {
 
 using uuvtrack::ControllerKind;
+using uuvtrack::describeParams;
+using uuvtrack::EnumTable;
+using uuvtrack::NumberSpec;
 using namespace uuvtrack::sim;
 
 const char* const kChannels[6] = {"tau_u", "tau_v", "tau_w", "tau_p", "tau_q", "tau_r"};
@@ -197,15 +203,82 @@ int runCommand(const std::vector<std::string>& files, const std::vector<std::str
 
 struct MonteCarloArgs {
   std::string scenario;
-  int runs = 100;
-  std::uint64_t seed = 1;
   std::string shard = "1/1";
   std::string out;
-  std::vector<std::string> controllers{"all"};
   int jobs = 0;
-  double duration = 0;
-  std::string solver = "fast";
+  std::string solver;  ///< the older spelling of --fast-solver: fast or scenario
   MonteCarloConfig config;
+};
+
+/// Short and older names of some options, beside the member's own.
+constexpr std::pair<const char*, const char*> kMonteCarloAliases[] = {
+    {"runs", "-n"}, {"seed", "-s"}, {"controllers", "--controller,-c"}};
+
+/// Decimal digits, with a sign for a signed type (CLI11 would read "010" as octal and "-1"
+/// as the largest unsigned).
+template <class Int>
+CLI::Validator decimalInteger() {
+  return CLI::Validator(
+      [](std::string& s) {
+        const std::size_t sign = std::is_signed_v<Int> && !s.empty() && s[0] == '-' ? 1 : 0;
+        const bool digits =
+            s.size() > sign && std::all_of(s.begin() + static_cast<long>(sign), s.end(),
+                                           [](char ch) { return ch >= '0' && ch <= '9'; });
+        return digits ? std::string() : "'" + s + "' is not a decimal integer";
+      },
+      "", "decimal");
+}
+
+/// The options of `uuvsim montecarlo`, one per member of MonteCarloConfig::describe: named
+/// by monteCarloOption (and kMonteCarloAliases), with the member's doc, unit, range and
+/// default as help. The ranges are validateMonteCarlo's (after parsing, with the option).
+class MonteCarloCli {
+ public:
+  MonteCarloCli(CLI::App& app, MonteCarloConfig& c) : app_(app), info_(monteCarloOptions(c)) {
+    describeParams(c, *this);
+  }
+
+  template <class Int>
+  void integer(const char* /*name*/, Int& x, const NumberSpec<double>& /*spec*/, EchoAs = {}) {
+    done(app_.add_option(names(), x, info().help)->check(decimalInteger<Int>()));
+  }
+  void number(const char* /*name*/, double& x, const NumberSpec<double>& /*spec*/, EchoAs = {}) {
+    done(app_.add_option(names(), x, info().help));
+  }
+  void pair(const char* /*name*/, std::array<double, 2>& x, const NumberSpec<double>& /*spec*/,
+            EchoAs = {}) {
+    done(app_.add_option(names(), x, info().help)->delimiter(','));
+  }
+  template <std::size_t N>
+  void kinds(const char* /*name*/, std::vector<ControllerKind>& kinds,
+             const EnumTable<ControllerKind, N>& /*table*/, const char* /*doc*/, EchoAs = {}) {
+    const std::string option = info().option;
+    auto take = [&kinds, option](const std::vector<std::string>& names) {
+      std::string error;
+      if (!controllerKindsFromNames(names, kinds, error)) throw CLI::ValidationError(option, error);
+    };
+    done(app_.add_option_function<std::vector<std::string>>(names(), take, info().help)
+             ->delimiter(','));
+  }
+  void flag(const char* /*name*/, bool& b, const char* /*doc*/, EchoAs = {}) {
+    done(app_.add_flag(names() + ",!--no-" + info().option.substr(2), b, info().help));
+  }
+
+ private:
+  const MonteCarloOptionInfo& info() const { return info_[next_]; }
+  std::string names() const {
+    std::string all = info().option;
+    for (const auto& [name, alias] : kMonteCarloAliases)
+      if (info().name == name) all += std::string(",") + alias;
+    return all;
+  }
+  void done(CLI::Option* o) {
+    o->default_str(info().value);
+    ++next_;
+  }
+  CLI::App& app_;
+  std::vector<MonteCarloOptionInfo> info_;
+  std::size_t next_ = 0;
 };
 
 bool parseShard(const std::string& s, Shard& shard) {
@@ -254,17 +327,12 @@ int monteCarloCommand(MonteCarloArgs& a) {
     return 2;
   }
   MonteCarloConfig& c = a.config;
-  c.runs = a.runs;
-  c.seed = a.seed;
-  c.controllers.clear();
-  if (!parseControllers(a.controllers, c.controllers)) return 2;
   Shard shard;
   if (!parseShard(a.shard, shard)) {
     std::cerr << "uuvsim: --shard '" << a.shard << "' must be I/N with 1 <= I <= N\n";
     return 2;
   }
-  c.duration = a.duration;
-  if (!parseSolverChoice(a.solver, c.fast_solver)) return 2;
+  if (!a.solver.empty() && !parseSolverChoice(a.solver, c.fast_solver)) return 2;
   // The other checks of the configuration are runMonteCarlo's (validateMonteCarlo).
   int jobs = a.jobs > 0 ? a.jobs : static_cast<int>(std::thread::hardware_concurrency());
   if (jobs < 1) jobs = 1;
@@ -364,6 +432,9 @@ int uuvsimMain(int argc, char** argv) {
   dump->add_flag("--json", dump_json, "JSON with the same keys instead of YAML (for scripts)");
   CLI::App* params = app.add_subcommand(
       "params", "Print the table of every scenario-file key (docs/parameters.md) as Markdown");
+  bool params_montecarlo = false;
+  params->add_flag("--montecarlo", params_montecarlo,
+                   "The table of the montecarlo options instead (docs/parameters.md)");
 
   MonteCarloArgs mc;
   CLI::App* montecarlo = app.add_subcommand(
@@ -371,61 +442,18 @@ int uuvsimMain(int argc, char** argv) {
       "Robustness study: runs with the plant perturbed, scaled disturbances, measurement "
       "noise and random initial offsets; writes a summary JSON with per-run records");
   montecarlo->add_option("scenario", mc.scenario, "Scenario YAML file")->required();
-  montecarlo->add_option("--runs,-n", mc.runs, "Number of runs (indices 0..N-1)")
-      ->capture_default_str();
-  montecarlo
-      ->add_option("--seed,-s", mc.seed,
-                   "Seed; run i draws from generators seeded by (seed, i) only")
-      ->capture_default_str();
   montecarlo
       ->add_option("--shard", mc.shard,
                    "Run the I-th of N disjoint slices (i % N == I-1), 1 <= I <= N")
       ->capture_default_str();
   montecarlo->add_option("--out,-o", mc.out,
                          "Summary JSON (default out/<scenario>/montecarlo[-IofN].json)");
-  montecarlo->add_option("--controller,-c", mc.controllers, "edlismc, dlismc, pid, dlpid or all")
-      ->delimiter(',')
-      ->capture_default_str();
   montecarlo->add_option("--jobs,-j", mc.jobs, "Threads (default: hardware concurrency)");
+  const MonteCarloCli mc_options(*montecarlo, mc.config);
   montecarlo
       ->add_option("--solver", mc.solver,
-                   "Plant integrator: fast (ERK, docs/performance.md) or scenario (the file's "
-                   "solver: section)")
-      ->capture_default_str();
-  montecarlo->add_option("--duration", mc.duration,
-                         "Override the scenario's duration [s] (whole periods)");
-  montecarlo
-      ->add_option("--param-spread", mc.config.param_spread,
-                   "Plant mass, inertias, dampings x U[1-s, 1+s] against the controllers' model")
-      ->capture_default_str();
-  montecarlo
-      ->add_option("--disturbance-min", mc.config.disturbance_min,
-                   "Disturbance factor, log-uniform: min")
-      ->capture_default_str();
-  montecarlo
-      ->add_option("--disturbance-max", mc.config.disturbance_max,
-                   "Disturbance factor, log-uniform: max")
-      ->capture_default_str();
-  montecarlo
-      ->add_option("--noise-eta", mc.config.noise_eta,
-                   "Measurement noise sigma: position [m], angle [rad]")
-      ->delimiter(',')
-      ->capture_default_str();
-  montecarlo
-      ->add_option("--noise-nu", mc.config.noise_nu,
-                   "Measurement noise sigma: linear [m/s], angular [rad/s]")
-      ->delimiter(',')
-      ->capture_default_str();
-  montecarlo
-      ->add_option("--offset-eta", mc.config.offset_eta,
-                   "Initial offset eta(0) += U[-a, a]: position [m], angle [rad]")
-      ->delimiter(',')
-      ->capture_default_str();
-  montecarlo
-      ->add_option("--offset-nu", mc.config.offset_nu,
-                   "Initial offset nu(0) += U[-a, a]: linear [m/s], angular [rad/s]")
-      ->delimiter(',')
-      ->capture_default_str();
+                   "fast: --fast-solver, scenario: --no-fast-solver (as uuvsim run --solver)")
+      ->excludes(montecarlo->get_option("--fast-solver"));
 
   std::vector<std::string> merge_files;
   std::string merge_out;
@@ -446,7 +474,7 @@ int uuvsimMain(int argc, char** argv) {
     if (*montecarlo) return monteCarloCommand(mc);
     if (*merge) return mergeCommand(merge_files, merge_out);
     if (*params) {
-      std::fputs(parameterTables().c_str(), stdout);
+      std::fputs((params_montecarlo ? monteCarloTable() : parameterTables()).c_str(), stdout);
       return 0;
     }
     if (*dump) {

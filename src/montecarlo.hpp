@@ -15,27 +15,129 @@
 
 #include "scenario.hpp"
 #include "sensors.hpp"
+#include "uuvtrack/core/describe.hpp"
 
 namespace uuvtrack::sim {
 
-/// What is randomised and how much. Every field goes into the output's "config".
+/// Where a member of MonteCarloConfig goes in the output's "config" when not under its own
+/// name: `key`, and with `index` >= 0 element `index` of the list `key` (two members, one
+/// entry: disturbance_scale is [disturbance_min, disturbance_max]).
+struct EchoAs {
+  const char* key = nullptr;
+  int index = -1;
+};
+
+/// [lo, hi] (the library's nonNegative with another lower bound).
+inline NumberSpec<double> between(const char* unit, const char* doc, double lo, double hi) {
+  NumberSpec<double> s = nonNegative(unit, doc, hi);
+  s.lo = lo;
+  return s;
+}
+
+/// What is randomised and how much: the options of `uuvsim montecarlo` and the keyword
+/// arguments of `uuvtrack.sim.montecarlo`. describe() lists every member once, with its name,
+/// unit, range and meaning; from it come the command-line options (the name with '_' ->
+/// '-'), the Python keywords, validateMonteCarlo's range checks, the echo in the output's
+/// "config" and the table in docs/parameters.md. A new option is its member and its line
+/// in describe(). Visitor calls (host-side, beside the library's `number` and `flag`):
+///  - `v.integer(name, Int& x, NumberSpec<double>, EchoAs = {})`: int or std::uint64_t;
+///  - `v.number(name, double& x, NumberSpec<double>, EchoAs = {})`;
+///  - `v.pair(name, std::array<double, 2>& x, NumberSpec<double>, EchoAs = {})`: (position
+///    or linear, angle or angular), the unit of each in the spec's "a, b";
+///  - `v.kinds(name, std::vector<ControllerKind>& k, kControllerKindNames, doc, EchoAs = {})`;
+///  - `v.flag(name, bool& b, doc, EchoAs = {})`.
 struct MonteCarloConfig {
   std::uint64_t seed = 1;
-  int runs = 100;  ///< run indices 0 .. runs-1
+  int runs = 100;
   std::vector<ControllerKind> controllers{kAllControllers.begin(), kAllControllers.end()};
-  double duration = 0;  ///< [s]; 0 keeps the scenario's duration
-  /// true: the plant integrator of fastSolverOptions() (ERK, docs/performance.md); false:
-  /// the scenario file's `solver:` section.
+  double duration = 0;
   bool fast_solver = true;
-  double param_spread = 0.2;     ///< mass, inertias, dampings x U[1 - s, 1 + s], each independent
-  double disturbance_min = 0.5;  ///< disturbance amplitudes x a factor, log-uniform in
-  double disturbance_max = 2.0;  ///<   [min, max], one factor per run
-  std::array<double, 2> noise_eta{0.005, 0.0005};  ///< Gaussian sigma: position [m], angle [rad]
-  std::array<double, 2> noise_nu{0.002, 0.0002};  ///< Gaussian sigma: linear [m/s], angular [rad/s]
-  std::array<double, 2> offset_eta{0.5, 0.05};    ///< eta(0) += U[-a, a]: position [m], angle [rad]
-  std::array<double, 2> offset_nu{0.05,
-                                  0.01};  ///< nu(0) += U[-a, a]: linear [m/s], angular [rad/s]
+  double param_spread = 0.2;
+  double disturbance_min = 0.5;
+  double disturbance_max = 2.0;
+  std::array<double, 2> noise_eta{0.005, 0.0005};
+  std::array<double, 2> noise_nu{0.002, 0.0002};
+  std::array<double, 2> offset_eta{0.5, 0.05};
+  std::array<double, 2> offset_nu{0.05, 0.01};
+
+  template <class Self, class V>
+  static void describe(Self& c, V& v) {
+    v.integer("seed", c.seed,
+              nonNegative("-", "run i draws from generators seeded by (seed, i) only",
+                          18446744073709551615.0));
+    v.integer("runs", c.runs, between("-", "number of runs, indices 0 .. runs-1", 1, 1e8));
+    v.kinds("controllers", c.controllers, kControllerKindNames,
+            "the controllers, each run on every draw (common random numbers); all: the four");
+    v.number("duration", c.duration,
+             nonNegative("s",
+                         "simulated time of a run, a whole number of control periods; 0 "
+                         "keeps the scenario's",
+                         1e6),
+             EchoAs{"duration_s"});
+    v.flag("fast_solver", c.fast_solver,
+           "plant integrator sim::fastSolverOptions() (ERK, docs/performance.md); false: the "
+           "scenario's solver: section",
+           EchoAs{"solver"});
+    v.number("param_spread", c.param_spread,
+             halfOpen("-",
+                      "plant mass, inertias and dampings x U[1 - s, 1 + s], each independent; "
+                      "the controllers keep the scenario's model",
+                      0.0, 1.0));
+    v.number("disturbance_min", c.disturbance_min,
+             positive("-", "disturbance amplitudes x one factor per run, log-uniform in [min, max]",
+                      1e3),
+             EchoAs{"disturbance_scale", 0});
+    v.number("disturbance_max", c.disturbance_max,
+             positive("-", "upper end of the disturbance factor (>= disturbance_min)", 1e3),
+             EchoAs{"disturbance_scale", 1});
+    v.pair("noise_eta", c.noise_eta,
+           nonNegative("m, rad",
+                       "Gaussian measurement noise sigma on eta, position and angle (replaces "
+                       "the scenario's sensors.noise_eta)",
+                       1e3),
+           EchoAs{"noise_sigma_eta"});
+    v.pair("noise_nu", c.noise_nu,
+           nonNegative("m/s, rad/s",
+                       "Gaussian measurement noise sigma on nu, linear and angular (replaces "
+                       "the scenario's sensors.noise_nu)",
+                       1e2),
+           EchoAs{"noise_sigma_nu"});
+    v.pair("offset_eta", c.offset_eta,
+           nonNegative("m, rad", "initial offset eta(0) += U[-a, a], position and angle", 1e3));
+    v.pair("offset_nu", c.offset_nu,
+           nonNegative("m/s, rad/s", "initial offset nu(0) += U[-a, a], linear and angular", 1e2));
+  }
 };
+
+/// A member's `uuvsim montecarlo` option: "--" and its name with '_' -> '-'.
+std::string monteCarloOption(const std::string& name);
+
+/// One member of MonteCarloConfig::describe as text (the CLI help, the Python docstring,
+/// the docs table, tests).
+struct MonteCarloOptionInfo {
+  std::string name;    ///< the member, the Python keyword
+  std::string option;  ///< the command-line option, "--param-spread"
+  std::string key;     ///< its entry in the output's "config", "disturbance_scale[0]"
+  std::string type;    ///< "integer", "number", "2 numbers", "controller names", ...
+  std::string unit;    ///< "-" when dimensionless
+  std::string range;   ///< "[0, 1)", or the names a list takes
+  std::string value;   ///< the value of the configuration given, as text ("0.2")
+  std::string python;  ///< the same as a Python literal ("0.2", "[0.5, 0.05]", "True")
+  std::string doc;     ///< one line of meaning
+  std::string help;    ///< doc, unit and range: the option's help text
+};
+
+/// Every member of `c`'s description, in order.
+std::vector<MonteCarloOptionInfo> monteCarloOptions(const MonteCarloConfig& c = {});
+
+/// The Markdown table of the options (docs/parameters.md, `uuvsim params --montecarlo`).
+std::string monteCarloTable();
+
+/// Controller kinds from names: a kind name or "all" (the four), each entry possibly a
+/// comma list; a kind named twice is kept once, at its first place. False and `error` set
+/// ("'lqr' is not one of edlismc, dlismc, pid, dlpid, all") for an unknown name.
+bool controllerKindsFromNames(const std::vector<std::string>& names,
+                              std::vector<ControllerKind>& kinds, std::string& error);
 
 /// The I-th (1-based) of N disjoint slices: run indices i with i % N == I - 1.
 struct Shard {
@@ -50,8 +152,10 @@ class MonteCarloConfigError : public std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
-/// Checks `config` and `shard` against `base` (runs >= 1, at least one controller, a whole
-/// number of control periods, the ranges of the randomisation, 1 <= I <= N). Throws
+/// Checks `config` and `shard` against `base`: every member against its described range
+/// (what() names it and its option: "param_spread (--param-spread) must be in [0, 1), got
+/// 1.5"), at least one controller and none twice, and the rules across fields: a duration of
+/// whole control periods, disturbance_min <= disturbance_max, 1 <= I <= N. Throws
 /// MonteCarloConfigError. runMonteCarlo calls it first.
 void validateMonteCarlo(const Scenario& base, const MonteCarloConfig& config, const Shard& shard);
 

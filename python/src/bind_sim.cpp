@@ -1,8 +1,11 @@
 // uuvtrack.sim: scenarios, the simulator's runs and Monte-Carlo studies, and the plant.
+#include <algorithm>
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -209,12 +212,155 @@ class PyScenarioController {
   ControllerKind kind_;
 };
 
-std::vector<double> pairOf(const py::object& o, const std::array<double, 2>& fallback) {
-  if (o.is_none()) return {fallback[0], fallback[1]};
-  auto v = o.cast<std::vector<double>>();
-  if (v.size() != 2)
-    throw py::value_error("expected two numbers (position or linear, angle or angular)");
-  return v;
+/// uuvtrack.sim.montecarlo's keyword arguments, read through MonteCarloConfig::describe:
+/// every member is a keyword (None: its default). A value of the wrong type raises
+/// MonteCarloConfigError naming the key, an unknown keyword TypeError; the ranges are
+/// validateMonteCarlo's, which names the key too.
+class MonteCarloKwargs {
+ public:
+  explicit MonteCarloKwargs(py::dict kwargs) : kwargs_(std::move(kwargs)) {}
+
+  template <class Int>
+  void integer(const char* name, Int& x, const NumberSpec<double>& /*spec*/, sim::EchoAs = {}) {
+    const py::handle v = take(name);
+    if (!v) return;
+    if (py::isinstance<py::bool_>(v) || PyIndex_Check(v.ptr()) == 0)
+      fail(name, "expected an integer, got " + typeName(v));
+    const auto i = py::reinterpret_steal<py::object>(PyNumber_Index(v.ptr()));
+    if constexpr (std::is_unsigned_v<Int>) {
+      const unsigned long long u = PyLong_AsUnsignedLongLong(i.ptr());
+      if (PyErr_Occurred() != nullptr || u > std::numeric_limits<Int>::max()) {
+        PyErr_Clear();
+        fail(name, "must be in [0, 2^64 - 1], got " + std::string(py::repr(v)));
+      }
+      x = static_cast<Int>(u);
+    } else {
+      int overflow = 0;
+      const long long l = PyLong_AsLongLongAndOverflow(i.ptr(), &overflow);
+      if (overflow != 0 || l < std::numeric_limits<Int>::min() ||
+          l > std::numeric_limits<Int>::max())
+        fail(name, "out of the range of an integer, got " + std::string(py::repr(v)));
+      x = static_cast<Int>(l);
+    }
+  }
+  void number(const char* name, double& x, const NumberSpec<double>& /*spec*/, sim::EchoAs = {}) {
+    const py::handle v = take(name);
+    if (v && !toDouble(v, x)) fail(name, "expected a number, got " + typeName(v));
+  }
+  void pair(const char* name, std::array<double, 2>& x, const NumberSpec<double>& /*spec*/,
+            sim::EchoAs = {}) {
+    const py::handle v = take(name);
+    if (!v) return;
+    if (py::isinstance<py::str>(v) || PySequence_Check(v.ptr()) == 0 || py::len(v) != 2)
+      fail(name, "expected two numbers (position or linear, angle or angular)");
+    const auto seq = py::reinterpret_borrow<py::sequence>(v);
+    for (std::size_t i = 0; i < 2; ++i)
+      if (!toDouble(seq[i], x[i]))
+        fail(name, "[" + std::to_string(i) + "]: expected a number, got " + typeName(seq[i]));
+  }
+  template <std::size_t N>
+  void kinds(const char* name, std::vector<ControllerKind>& kinds,
+             const EnumTable<ControllerKind, N>& /*table*/, const char* /*doc*/, sim::EchoAs = {}) {
+    const py::handle v = take(name);
+    if (!v) return;
+    std::vector<std::string> names;
+    if (py::isinstance<py::str>(v)) {
+      names.push_back(v.cast<std::string>());
+    } else if (PySequence_Check(v.ptr()) != 0) {
+      for (const py::handle item : py::reinterpret_borrow<py::sequence>(v)) {
+        if (!py::isinstance<py::str>(item))
+          fail(name, "expected controller names (strings), got " + typeName(item));
+        names.push_back(item.cast<std::string>());
+      }
+    } else {
+      fail(name, "expected a controller name or a list of names, got " + typeName(v));
+    }
+    std::string error;
+    if (!sim::controllerKindsFromNames(names, kinds, error)) fail(name, error);
+  }
+  void flag(const char* name, bool& b, const char* /*doc*/, sim::EchoAs = {}) {
+    const py::handle v = take(name);
+    if (!v) return;
+    if (!py::isinstance<py::bool_>(v)) fail(name, "expected True or False, got " + typeName(v));
+    b = v.cast<bool>();
+  }
+
+  /// Every keyword must have been a member.
+  void finish() const {
+    for (const auto& item : kwargs_) {
+      const std::string k = py::str(item.first);
+      if (std::find(names_.begin(), names_.end(), k) != names_.end()) continue;
+      std::string all;
+      for (const std::string& n : names_) all += (all.empty() ? "" : ", ") + n;
+      throw py::type_error("montecarlo() got an unexpected keyword argument '" + k +
+                           "' (the options: " + all + ", jobs)");
+    }
+  }
+
+ private:
+  py::handle take(const char* name) {
+    names_.emplace_back(name);
+    if (!kwargs_.contains(name)) return py::handle();
+    const py::handle v = kwargs_[name];
+    return v.is_none() ? py::handle() : v;
+  }
+  [[noreturn]] static void fail(const char* name, const std::string& message) {
+    throw sim::MonteCarloConfigError(std::string("montecarlo: ") + name + ": " + message);
+  }
+  py::dict kwargs_;
+  std::vector<std::string> names_;
+};
+
+/// A MonteCarloConfig as the dict of its keywords (montecarlo_defaults()).
+class MonteCarloDict {
+ public:
+  py::dict out;
+  template <class Int>
+  void integer(const char* name, const Int& x, const NumberSpec<double>& /*spec*/,
+               sim::EchoAs = {}) {
+    out[name] = x;
+  }
+  void number(const char* name, const double& x, const NumberSpec<double>& /*spec*/,
+              sim::EchoAs = {}) {
+    out[name] = x;
+  }
+  void pair(const char* name, const std::array<double, 2>& x, const NumberSpec<double>& /*spec*/,
+            sim::EchoAs = {}) {
+    py::list l;
+    l.append(x[0]);
+    l.append(x[1]);
+    out[name] = l;
+  }
+  template <std::size_t N>
+  void kinds(const char* name, const std::vector<ControllerKind>& kinds,
+             const EnumTable<ControllerKind, N>& /*table*/, const char* /*doc*/, sim::EchoAs = {}) {
+    py::list l;
+    for (ControllerKind k : kinds) l.append(controllerKindName(k));
+    out[name] = l;
+  }
+  void flag(const char* name, const bool& b, const char* /*doc*/, sim::EchoAs = {}) {
+    out[name] = b;
+  }
+};
+
+/// montecarlo's docstring: its signature (inspect.signature reads it) and one line per
+/// keyword, all from the description.
+std::string monteCarloDoc() {
+  const std::vector<sim::MonteCarloOptionInfo> options = sim::monteCarloOptions();
+  std::string signature = "montecarlo(scenario, *, jobs=1";
+  std::string lines;
+  for (const sim::MonteCarloOptionInfo& o : options) {
+    signature += ", " + o.name + "=" + o.python;
+    lines += "  " + o.name + " (" + o.option + "): " + o.help + "\n";
+  }
+  return signature +
+         ")\n--\n\nA Monte-Carlo study, as `uuvsim montecarlo` (the same options, seeds and "
+         "output document, as a dict: config, summary, records). scenario: a file path, a dict "
+         "or a Scenario; jobs: threads. The keywords (None: the default; "
+         "montecarlo_defaults() has them all):\n" +
+         lines +
+         "A bad value raises MonteCarloConfigError (a ValueError) naming the keyword; an "
+         "unknown keyword TypeError.";
 }
 
 }  // namespace
@@ -302,53 +448,37 @@ void bindSim(py::module_& s) {
       "path, a dict or a Scenario; controller: a kind name (the scenario's parameters), a "
       "parameter dict or a uuvtrack.Controller (its parameters).");
 
-  s.def(
-      "montecarlo",
-      [](const py::object& scenario, int runs, std::uint64_t seed,
-         const std::vector<std::string>& controllers, double duration, bool fast_solver,
-         double param_spread, double disturbance_min, double disturbance_max,
-         const py::object& noise_eta, const py::object& noise_nu, const py::object& offset_eta,
-         const py::object& offset_nu, int jobs) {
-        const Scenario sc = scenarioOf(scenario);
-        sim::MonteCarloConfig c;
-        c.runs = runs;
-        c.seed = seed;
-        c.controllers.clear();
-        for (const std::string& name : controllers) {
-          if (name == "all") {
-            c.controllers.assign(sim::kAllControllers.begin(), sim::kAllControllers.end());
-            break;
+  {
+    // The signature is the first line of the generated docstring.
+    py::options options;
+    options.disable_function_signatures();
+    s.def(
+        "montecarlo",
+        [](const py::object& scenario, int jobs, const py::kwargs& kwargs) {
+          const Scenario sc = scenarioOf(scenario);
+          sim::MonteCarloConfig c;
+          MonteCarloKwargs reader(kwargs);
+          describeParams(c, reader);
+          reader.finish();
+          nlohmann::ordered_json doc;
+          {
+            py::gil_scoped_release release;
+            doc = sim::runMonteCarlo(sc, c, sim::Shard{}, jobs, false);
           }
-          c.controllers.push_back(kindFromName(name, "controllers"));
-        }
-        c.duration = duration;
-        c.fast_solver = fast_solver;
-        c.param_spread = param_spread;
-        c.disturbance_min = disturbance_min;
-        c.disturbance_max = disturbance_max;
-        const auto copy2 = [](const std::vector<double>& v, std::array<double, 2>& out) {
-          out = {v[0], v[1]};
-        };
-        copy2(pairOf(noise_eta, c.noise_eta), c.noise_eta);
-        copy2(pairOf(noise_nu, c.noise_nu), c.noise_nu);
-        copy2(pairOf(offset_eta, c.offset_eta), c.offset_eta);
-        copy2(pairOf(offset_nu, c.offset_nu), c.offset_nu);
-        nlohmann::ordered_json doc;
-        {
-          py::gil_scoped_release release;
-          doc = sim::runMonteCarlo(sc, c, sim::Shard{}, jobs, false);
-        }
-        return fromJson(doc);
+          return fromJson(doc);
+        },
+        py::arg("scenario"), py::kw_only(), py::arg("jobs") = 1, monteCarloDoc().c_str());
+  }
+  s.def(
+      "montecarlo_defaults",
+      [] {
+        const sim::MonteCarloConfig defaults;
+        MonteCarloDict d;
+        describeParams(defaults, d);
+        return d.out;
       },
-      py::arg("scenario"), py::arg("runs") = 100, py::arg("seed") = 1,
-      py::arg("controllers") = std::vector<std::string>{"all"}, py::arg("duration") = 0.0,
-      py::arg("fast_solver") = true, py::arg("param_spread") = 0.2,
-      py::arg("disturbance_min") = 0.5, py::arg("disturbance_max") = 2.0,
-      py::arg("noise_eta") = py::none(), py::arg("noise_nu") = py::none(),
-      py::arg("offset_eta") = py::none(), py::arg("offset_nu") = py::none(), py::arg("jobs") = 1,
-      "A Monte-Carlo study, as `uuvsim montecarlo` (same options, same seeds, same output "
-      "document as a dict: config, summary, records). noise_* and offset_* are pairs "
-      "(position or linear, angle or angular); None keeps the default.");
+      "The keywords of montecarlo() with their defaults (one per member of the study's "
+      "description), as a dict.");
 
   py::class_<PyScenarioController>(
       s, "Controller",

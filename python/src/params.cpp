@@ -16,7 +16,8 @@ std::string fmt(double v) {
   return buf;
 }
 
-/// A Python number (int, float, numpy scalar; not bool, not str) as a double.
+}  // namespace
+
 bool toDouble(const py::handle& value, double& out) {
   if (py::isinstance<py::bool_>(value) || py::isinstance<py::str>(value) ||
       PyNumber_Check(value.ptr()) == 0)
@@ -30,7 +31,9 @@ bool toDouble(const py::handle& value, double& out) {
   return true;
 }
 
-}  // namespace
+std::string typeName(const py::handle& value) {
+  return py::str(py::type::handle_of(value).attr("__name__"));
+}
 
 DictReader::DictReader(const std::string& origin, const py::handle& dict, std::string key_prefix,
                        std::string field_prefix, FieldKeys& fields)
@@ -73,9 +76,7 @@ void DictReader::finish() const {
 double DictReader::checked(const py::handle& value, const std::string& key,
                            const NumberSpec<double>& spec) const {
   double v = 0;
-  if (!toDouble(value, v))
-    fail(key, "expected a number, got " +
-                  std::string(py::str(py::type::handle_of(value).attr("__name__"))));
+  if (!toDouble(value, v)) fail(key, "expected a number, got " + typeName(value));
   if (!std::isfinite(v)) fail(key, "must be finite");
   if (std::abs(v) > kMaxMagnitude)
     fail(key, "absurd magnitude " + fmt(v) + " (limit " + fmt(kMaxMagnitude) + ")");

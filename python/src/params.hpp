@@ -21,6 +21,11 @@ namespace uuvtrack::python {
 
 namespace py = pybind11;
 
+/// A Python number (int, float, numpy scalar; not bool, not str) as a double.
+bool toDouble(const py::handle& value, double& out);
+/// The name of a value's type ("str"), for messages.
+std::string typeName(const py::handle& value);
+
 /// A parameter dict that cannot be used; what() is "ORIGIN: key 'a.b[i]': message" (the
 /// scenario reader's form without the line). Raised in Python as uuvtrack.ParameterError.
 class ParameterError : public std::runtime_error {

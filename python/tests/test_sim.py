@@ -1,5 +1,6 @@
 """uuvtrack.sim against the simulator's own output: summary.json of `uuvsim run`, and a
 controller stepped from Python against the bound plant."""
+import inspect
 import json
 import math
 import pathlib
@@ -140,6 +141,103 @@ def test_montecarlo_deterministic(source_dir):
     assert c["records"][0]["draws"] != a["records"][0]["draws"]
     with pytest.raises(uuvtrack.sim.MonteCarloConfigError, match="runs"):
         uuvtrack.sim.montecarlo(path, runs=0)
+
+
+def test_montecarlo_keywords_are_the_described_options(source_dir, uuvsim):
+    """Every member of the study's description is a keyword with its default (the signature
+    shows them), an option of `uuvsim montecarlo` and a row of docs/parameters.md."""
+    defaults = uuvtrack.sim.montecarlo_defaults()
+    assert {"runs", "seed", "controllers", "param_spread", "noise_eta"} <= set(defaults)
+    params = list(inspect.signature(uuvtrack.sim.montecarlo).parameters.values())
+    assert [p.name for p in params[:2]] == ["scenario", "jobs"]
+    assert {p.name: p.default for p in params[2:]} == defaults
+    assert all(p.kind == inspect.Parameter.KEYWORD_ONLY for p in params[1:])
+    cli_help = subprocess.run([uuvsim, "montecarlo", "--help"], capture_output=True, text=True,
+                              check=True).stdout
+    table = (source_dir / "docs/parameters.md").read_text()
+    for key in defaults:
+        option = "--" + key.replace("_", "-")
+        assert option in cli_help, key
+        assert f"| `{key}` | `{option}` |" in table, key
+        assert key in uuvtrack.sim.montecarlo.__doc__, key
+
+
+def altered(defaults):
+    """Another admissible value for every option, by its type (as the C++ test's
+    AlterVisitor): numbers halved, integers one more, flags negated, one controller."""
+    out = {}
+    for key, value in defaults.items():
+        if isinstance(value, bool):
+            out[key] = not value
+        elif isinstance(value, int):
+            out[key] = value + 1
+        elif isinstance(value, float):
+            out[key] = value / 2
+        elif key == "controllers":
+            out[key] = ["dlpid"]
+        else:
+            out[key] = [v / 2 for v in value]
+    return out
+
+
+def option_args(options):
+    args = []
+    for key, value in options.items():
+        option = "--" + key.replace("_", "-")
+        if isinstance(value, bool):
+            args.append(option if value else "--no-" + option[2:])
+        elif isinstance(value, list):
+            args += [option, ",".join(repr(v) if isinstance(v, float) else str(v)
+                                      for v in value)]
+        else:
+            args += [option, repr(value)]
+    return args
+
+
+def test_montecarlo_keywords_equal_the_options(source_dir, uuvsim, tmp_path):
+    """Every option set to another value by keyword gives the document of the same options on
+    the command line; None keeps a default."""
+    options = altered(uuvtrack.sim.montecarlo_defaults())
+    options.update(runs=2, duration=1.0)
+    path = str(source_dir / "scenarios/scenario1.yaml")
+    out = tmp_path / "mc.json"
+    subprocess.run([uuvsim, "montecarlo", path, *option_args(options), "--out", str(out)],
+                   check=True, capture_output=True)
+    expected = json.loads(out.read_text())
+    actual = uuvtrack.sim.montecarlo(path, **options)
+    for key in ("config", "summary", "records"):
+        compare(expected[key], actual[key], (key,))
+    assert actual["config"]["controllers"] == ["dlpid"]
+    assert actual["config"]["solver"]["integrator"] == "CVODE"
+    small = dict(runs=1, duration=1.0, controllers="pid")
+    assert (uuvtrack.sim.montecarlo(path, noise_eta=None, **small)["records"]
+            == uuvtrack.sim.montecarlo(path, **small)["records"])
+
+
+def test_montecarlo_bad_keywords_are_named(source_dir):
+    path = str(source_dir / "scenarios/scenario1.yaml")
+    small = dict(runs=1, duration=1.0, controllers="pid")
+    for key, value in uuvtrack.sim.montecarlo_defaults().items():
+        options = dict(small)
+        # A value of the wrong type, then one outside the range.
+        options[key] = "x" if key != "controllers" else ["x"]
+        with pytest.raises(uuvtrack.sim.MonteCarloConfigError, match=f"montecarlo: {key}\\b"):
+            uuvtrack.sim.montecarlo(path, **options)
+        if isinstance(value, (bool, str)):
+            continue
+        if isinstance(value, list) and key != "controllers":
+            options[key] = [value[0], 1e30]
+        elif isinstance(value, float):
+            options[key] = 1e30
+        elif isinstance(value, int):
+            options[key] = -1
+        else:
+            options[key] = []
+        option = "--" + key.replace("_", "-")
+        with pytest.raises(uuvtrack.sim.MonteCarloConfigError, match=f"{key}.*{option}|{key}: "):
+            uuvtrack.sim.montecarlo(path, **options)
+    with pytest.raises(TypeError, match="unexpected keyword argument 'param_sprad'"):
+        uuvtrack.sim.montecarlo(path, param_sprad=0.1, **small)
 
 
 def test_montecarlo_equals_uuvsim(source_dir, uuvsim, tmp_path):

@@ -1,6 +1,7 @@
 // The one description of every parameter (core/describe.hpp): `uuvsim dump` reads back to
 // the same runs, validate() reports every described member by its path, the parameter
-// table in docs/parameters.md is the description's, and castParams converts every member.
+// tables in docs/parameters.md are the descriptions' (the scenario's and the Monte-Carlo
+// options'), and castParams converts every member.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -9,8 +10,10 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "montecarlo.hpp"
 #include "scenario.hpp"
 #include "simulation.hpp"
 #include "uuvtrack/control/controller.hpp"
@@ -144,18 +147,23 @@ TEMPLATE_TEST_CASE("validate(): every described member is checked and named by i
   }
 }
 
-TEST_CASE("docs/parameters.md holds the table of the descriptions", "[sim]") {
+TEST_CASE("docs/parameters.md holds the tables of the descriptions", "[sim]") {
   std::ifstream in(kRoot / "docs" / "parameters.md");
   REQUIRE(in);
   std::stringstream ss;
   ss << in.rdbuf();
   const std::string doc = ss.str();
-  const std::string begin = "<!-- parameters:begin -->\n", end = "<!-- parameters:end -->";
-  const auto b = doc.find(begin), e = doc.find(end);
-  REQUIRE(b != std::string::npos);
-  REQUIRE(e != std::string::npos);
-  INFO("regenerate with: scripts/parameters-doc.sh");
-  CHECK(doc.substr(b + begin.size(), e - b - begin.size()) == parameterTables());
+  const std::pair<const char*, std::string> tables[] = {{"parameters", parameterTables()},
+                                                        {"montecarlo", monteCarloTable()}};
+  for (const auto& [name, table] : tables) {
+    INFO(name << "; regenerate with: scripts/parameters-doc.sh");
+    const std::string begin = std::string("<!-- ") + name + ":begin -->\n",
+                      end = std::string("<!-- ") + name + ":end -->";
+    const auto b = doc.find(begin), e = doc.find(end);
+    REQUIRE(b != std::string::npos);
+    REQUIRE(e != std::string::npos);
+    CHECK(doc.substr(b + begin.size(), e - b - begin.size()) == table);
+  }
 }
 
 TEST_CASE("castParams converts every described member", "[control]") {
