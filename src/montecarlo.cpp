@@ -511,6 +511,7 @@ Scenario perturbedScenario(const Scenario& base, const MonteCarloConfig& c, cons
   p.d1 *= d.d1;
   p.d2 *= d.d2;
   sc.disturbance.amplitude *= d.disturbance;
+  sc.thrust_limit *= c.thrust_limit_scale;
   sc.eta0 += d.eta_offset;
   sc.nu0 += d.nu_offset;
   if (c.fast_solver) sc.solver = fastSolverOptions(sc.solver);

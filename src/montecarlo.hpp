@@ -59,6 +59,7 @@ struct MonteCarloConfig {
   std::array<double, 2> noise_nu{0.002, 0.0002};
   std::array<double, 2> offset_eta{0.5, 0.05};
   std::array<double, 2> offset_nu{0.05, 0.01};
+  double thrust_limit_scale = 1;
 
   template <class Self, class V>
   static void describe(Self& c, V& v) {
@@ -106,6 +107,11 @@ struct MonteCarloConfig {
            nonNegative("m, rad", "initial offset eta(0) += U[-a, a], position and angle", 1e3));
     v.pair("offset_nu", c.offset_nu,
            nonNegative("m/s, rad/s", "initial offset nu(0) += U[-a, a], linear and angular", 1e2));
+    v.number("thrust_limit_scale", c.thrust_limit_scale,
+             positive("-",
+                      "the plant's thrust limit x this factor (weaker or stronger actuators); "
+                      "the controllers keep the scenario's",
+                      10.0));
   }
 };
 
