@@ -240,6 +240,24 @@ def test_montecarlo_bad_keywords_are_named(source_dir):
         uuvtrack.sim.montecarlo(path, param_sprad=0.1, **small)
 
 
+def test_montecarlo_thrust_limit_scale(source_dir):
+    """The option added in two edits (member and describe line) is a keyword, echoed in the
+    document and checked by its name."""
+    path = str(source_dir / "scenarios/scenario1.yaml")
+    small = dict(runs=2, duration=20.0, controllers="pid")
+    assert uuvtrack.sim.montecarlo_defaults()["thrust_limit_scale"] == 1.0
+    one = uuvtrack.sim.montecarlo(path, **small)
+    weak = uuvtrack.sim.montecarlo(path, thrust_limit_scale=0.05, **small)
+    assert weak["config"]["thrust_limit_scale"] == 0.05
+    assert weak["records"][0]["draws"] == one["records"][0]["draws"]
+    assert weak["records"][0]["final_max"] != one["records"][0]["final_max"]
+    with pytest.raises(uuvtrack.sim.MonteCarloConfigError,
+                       match=r"thrust_limit_scale \(--thrust-limit-scale\) must be in \(0, 10\]"):
+        uuvtrack.sim.montecarlo(path, thrust_limit_scale=0, **small)
+    with pytest.raises(uuvtrack.sim.MonteCarloConfigError, match="thrust_limit_scale: expected"):
+        uuvtrack.sim.montecarlo(path, thrust_limit_scale="half", **small)
+
+
 def test_montecarlo_equals_uuvsim(source_dir, uuvsim, tmp_path):
     out = tmp_path / "mc.json"
     subprocess.run([uuvsim, "montecarlo", "scenarios/scenario2.yaml", "--runs", "3", "--seed",

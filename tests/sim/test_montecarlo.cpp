@@ -588,3 +588,38 @@ TEST_CASE("montecarlo: every option is read from the command line and checked by
   CHECK(uuvsim(box, "montecarlo '" + kScenario1 + "' --solver fast --no-fast-solver") == 2);
   fs::remove_all(box);
 }
+
+TEST_CASE("montecarlo: --thrust-limit-scale is read, checked by its name and scales the plant",
+          "[sim][montecarlo]") {
+  const fs::path box = fs::temp_directory_path() / ("uuvsim_mc6_" + std::to_string(::getpid()));
+  fs::remove_all(box);
+  fs::create_directories(box);
+  const Scenario base = loadScenario(kScenario1);
+  const std::string common = "montecarlo '" + kScenario1 + "' -n 2 --duration 20 -c pid ";
+  REQUIRE(uuvsim(box, common + "--out one.json") == 0);
+  REQUIRE(uuvsim(box, common + "--thrust-limit-scale 0.05 --out weak.json") == 0);
+  const nlohmann::json one = load(box / "one.json"), weak = load(box / "weak.json");
+  CHECK(one["config"]["thrust_limit_scale"] == 1.0);
+  CHECK(weak["config"]["thrust_limit_scale"] == 0.05);
+  // The same draws, a weaker plant: other runs.
+  CHECK(weak["records"][0]["draws"] == one["records"][0]["draws"]);
+  CHECK(weak["records"][0]["final_max"] != one["records"][0]["final_max"]);
+  // The plant's limit only; the controllers keep the scenario's.
+  MonteCarloConfig c;
+  c.thrust_limit_scale = 0.5;
+  const Scenario p = perturbedScenario(base, c, drawRun(c, 0));
+  CHECK(p.thrust_limit == 0.5 * base.thrust_limit);
+  CHECK(p.controller(ControllerKind::kPid).tau_max ==
+        base.controller(ControllerKind::kPid).tau_max);
+  // Outside (0, 10]: refused with its name and option.
+  for (const char* value : {"0", "11", "nan"}) {
+    INFO(value);
+    CHECK(uuvsim(box, common + "--thrust-limit-scale " + value + " --out bad.json") == 2);
+    CHECK_THAT(logText(box), Contains("thrust_limit_scale (--thrust-limit-scale)"));
+    CHECK_FALSE(fs::exists(box / "bad.json"));
+  }
+  c.thrust_limit_scale = 0;
+  CHECK_THROWS_WITH(validateMonteCarlo(base, c, Shard{}),
+                    Contains("thrust_limit_scale (--thrust-limit-scale) must be in (0, 10]"));
+  fs::remove_all(box);
+}
