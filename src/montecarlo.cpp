@@ -73,7 +73,7 @@ std::string rangeText(const NumberSpec<double>& s) {
 
 /// The unit of element `i` of a pair whose spec says "a, b" (the whole unit otherwise).
 std::string elementUnit(const char* unit, int i) {
-  const std::string u = unit;
+  std::string u = unit;
   const auto comma = u.find(", ");
   if (i < 0 || comma == std::string::npos) return u;
   return i == 0 ? u.substr(0, comma) : u.substr(comma + 2);
@@ -158,6 +158,7 @@ class EchoVisitor {
   void kinds(const char* name, const std::vector<ControllerKind>& kinds,
              const EnumTable<ControllerKind, N>& /*table*/, const char* /*doc*/, EchoAs as = {}) {
     std::vector<std::string> names;
+    names.reserve(kinds.size());
     for (ControllerKind k : kinds) names.emplace_back(controllerKindName(k));
     put(name, as, names);
   }
