@@ -28,10 +28,12 @@
 
 #include <CLI/CLI.hpp>
 
-#include "feasibility.hpp"
-#include "montecarlo.hpp"
-#include "scenario.hpp"
-#include "simulation.hpp"
+#include "config/scenario.hpp"
+#include "output/run_files.hpp"
+#include "run/feasibility.hpp"
+#include "run/run.hpp"
+#include "run/sim_controller.hpp"
+#include "studies/montecarlo.hpp"
 #include "uuvtrack/control/controller.hpp"
 
 namespace {
@@ -152,7 +154,7 @@ bool parseSolverChoice(const std::string& s, bool& fast) {
 }
 
 /// One `warning:` line per channel where the reference needs more force than there is
-/// (src/feasibility.hpp). A warning, not an error: the exit code is unchanged.
+/// (src/run/feasibility.hpp). A warning, not an error: the exit code is unchanged.
 void printFeasibilityWarnings(const Scenario& sc) {
   for (const FeasibilityExcess& e : checkFeasibility(sc))
     std::cerr << sc.file << ": warning: " << feasibilityMessage(e) << '\n';

@@ -14,8 +14,10 @@
 #include <utility>
 #include <vector>
 
-#include "scenario.hpp"
-#include "simulation.hpp"
+#include "config/scenario.hpp"
+#include "output/run_files.hpp"
+#include "run/run.hpp"
+#include "run/sim_controller.hpp"
 
 using namespace uuvtrack;
 using namespace uuvtrack::sim;

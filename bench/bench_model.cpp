@@ -6,10 +6,10 @@
 
 #include <benchmark/benchmark.h>
 
-#include "erk_plant.hpp"
 #include "fixtures.hpp"
 #include "op_counts.hpp"
-#include "plant.hpp"
+#include "plant/erk_plant.hpp"
+#include "plant/plant.hpp"
 #include "shared_trig_rhs.hpp"
 
 namespace uuvtrack::bench {

@@ -313,7 +313,7 @@ void BM_ReplayCvodeOptions(benchmark::State& state, const char* name, sim::Solve
 }
 
 /// The default replay with one restart setting changed: what each of the CVODE fixes of
-/// src/plant.cpp (no re-init when nothing changed, the previous first step reused, a
+/// src/plant/plant.cpp (no re-init when nothing changed, the previous first step reused, a
 /// lower maximum order) does to steps, RHS evaluations, time and error.
 void BM_ReplayCvodeRestart(benchmark::State& state, const char* name, bool skip, bool reuse,
                            int max_order) {

@@ -13,8 +13,10 @@
 #include <benchmark/benchmark.h>
 
 #include "alloc_counter.hpp"
-#include "scenario.hpp"
-#include "simulation.hpp"
+#include "config/scenario.hpp"
+#include "output/run_files.hpp"
+#include "run/run.hpp"
+#include "run/sim_controller.hpp"
 #include "uuvtrack/control/controller.hpp"
 
 namespace uuvtrack::bench {

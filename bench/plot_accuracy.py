@@ -18,7 +18,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 BAR = 1e-6  # the accuracy bar: m and rad at every sample
-CHOSEN = ("ARKODE_CASH_KARP_6_4_5", 3e-6, 3e-7)  # sim::fastSolverOptions() (src/scenario.hpp)
+CHOSEN = ("ARKODE_CASH_KARP_6_4_5", 3e-6, 3e-7)  # sim::fastSolverOptions() (src/config/scenario.hpp)
 
 
 def label(r):

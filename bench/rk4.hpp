@@ -5,9 +5,9 @@
 /// plant advanced by any integrator, nothing logged) for comparing integrators.
 #include <vector>
 
-#include "plant.hpp"
-#include "scenario.hpp"
-#include "kind_controller.hpp"
+#include "config/scenario.hpp"
+#include "plant/plant.hpp"
+#include "run/kind_controller.hpp"
 #include "uuvtrack/control/controller.hpp"
 
 namespace uuvtrack::bench {

@@ -2,7 +2,7 @@
 /// \file
 /// The plant right-hand side for a fixed-step integrator (RK4): CvodePlant::evalRhs (the
 /// sines and cosines of phi, theta, psi once per evaluation through EulerTrig, M^-1 formed
-/// once in Model: both now in include/ and src/plant.cpp) plus what only a fixed step
+/// once in Model: both now in include/ and src/plant/plant.cpp) plus what only a fixed step
 /// allows: the disturbance amplitude_i sin(omega_i t + phase_i) advanced from the start of
 /// the control period by the angle-addition formula with a table of the stage offsets,
 /// instead of 6 sin calls per evaluation. Same equations as CvodePlant::evalRhs (checked
@@ -10,8 +10,8 @@
 #include <cmath>
 #include <vector>
 
-#include "plant.hpp"
-#include "scenario.hpp"
+#include "config/scenario.hpp"
+#include "plant/plant.hpp"
 
 #include "uuvtrack/dynamics/model.hpp"
 #include "uuvtrack/kinematics/euler_zyx.hpp"

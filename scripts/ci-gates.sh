@@ -73,10 +73,10 @@ gate_fuzz() {
   local dir=build/fuzz
   rm -rf "$dir/artifacts"
   mkdir -p "$dir/corpus" "$dir/artifacts"
-  # yaml-cpp comes from Debian uninstrumented: coverage guidance comes from src/scenario.cpp.
+  # yaml-cpp comes from Debian uninstrumented: coverage guidance comes from src/config/scenario.cpp.
   "$clangxx" -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all \
     -I include -I src -isystem /usr/include/eigen3 \
-    tests/fuzz/fuzz_scenario.cpp src/scenario.cpp -lyaml-cpp -o "$dir/fuzz_scenario" || return 1
+    tests/fuzz/fuzz_scenario.cpp src/config/scenario.cpp -lyaml-cpp -o "$dir/fuzz_scenario" || return 1
   # Seeds: the scenario files, the bad inputs and tests/fuzz/corpus/; new inputs go to
   # the scratch corpus only. Any crash is written to build/fuzz/artifacts/.
   cp scenarios/*.yaml tests/badinput/*.yaml tests/fuzz/corpus/*.yaml "$dir/corpus/"

@@ -17,7 +17,7 @@ LABEL = {"edlismc": "EDLISMC", "dlismc": "DLISMC", "pid": "PID", "dlpid": "DLPID
 
 # The error figures, in the order of every table: (summary.json key, name, unit). The keys are
 # those of summary.json `errors` and `claims`, and of the Monte-Carlo `final_max`; the C++ copy
-# of this table is kErrorFigureNames in src/error_figures.hpp.
+# of this table is kErrorFigureNames in src/config/error_figures.hpp.
 ERROR_FIGURES = (
     ("position_m", "position", "m"),
     ("angle_rad", "angle", "rad"),

@@ -1,7 +1,7 @@
-# Host-only simulator core: CVODE plant, scenario reader, CSV/summary writer, metrics.
+# Host-only simulator core: scenario reader, plants, the run loop, outputs, studies.
 # SUNDIALS' package config looks for OpenMP_C, which needs the C language.
 enable_language(C)
-# SUNDIALS >= 6.0 and < 8 (Debian 12: 6.4.1); src/sundials_compat.hpp adapts the calls 7.0
+# SUNDIALS >= 6.0 and < 8 (Debian 12: 6.4.1); src/plant/sundials_compat.hpp adapts the calls 7.0
 # changed. The package version files of 6.x and 7.0 accept only their own major version
 # (7.1 and later any older request), hence two requests.
 find_package(SUNDIALS 6 QUIET CONFIG)
@@ -16,15 +16,24 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 
+# One folder per job (includes name the folder: "config/scenario.hpp"):
+#   config/   the scenario reader, its dump and parameter table, the claims' figures
+#   plant/    the vehicle between samples: right-hand side, CVODE and ERK plants, current
+#   run/      one closed-loop run: the loop and its figures, the controller of a run,
+#             sensors, the feasibility check
+#   output/   what a run writes: summary.json and the CSV column table, atomically
+#   studies/  Monte-Carlo
 add_library(uuvsim_core STATIC
-  scenario.cpp
-  scenario_dump.cpp
-  plant.cpp
-  erk_plant.cpp
-  simulation.cpp
-  montecarlo.cpp
-  sensors.cpp
-  feasibility.cpp)
+  config/scenario.cpp
+  config/scenario_dump.cpp
+  plant/plant.cpp
+  plant/erk_plant.cpp
+  run/run.cpp
+  run/sim_controller.cpp
+  run/sensors.cpp
+  run/feasibility.cpp
+  output/run_files.cpp
+  studies/montecarlo.cpp)
 target_include_directories(uuvsim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(uuvsim_core
   PUBLIC uuvtrack::uuvtrack nlohmann_json::nlohmann_json Threads::Threads

@@ -9,9 +9,9 @@
 #include <pybind11/stl.h>
 
 #include "bindings.hpp"
+#include "config/scenario.hpp"
 #include "params.hpp"
-#include "scenario.hpp"
-#include "kind_controller.hpp"
+#include "run/kind_controller.hpp"
 
 namespace uuvtrack::python {
 
@@ -46,8 +46,8 @@ ControllerParams<double> controllerParamsFromDict(const py::handle& params,
     }
     if (entry == nullptr) reader.fail("preset", "'" + name + "' is not one of: " + all);
     if (!presetAppliesTo(entry->value, kind))
-      reader.fail("preset", std::string("preset '") + entry->name +
-                                "' exists only for edlismc and dlismc");
+      reader.fail("preset",
+                  std::string("preset '") + entry->name + "' exists only for edlismc and dlismc");
     p = controllerPreset<double>(entry->value, kind);
   }
   // The scenario-wide values, under their scenario-file names.

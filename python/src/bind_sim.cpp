@@ -15,12 +15,14 @@
 #include <pybind11/stl.h>
 
 #include "bindings.hpp"
-#include "erk_plant.hpp"
-#include "montecarlo.hpp"
+#include "config/scenario.hpp"
+#include "output/run_files.hpp"
 #include "params.hpp"
-#include "plant.hpp"
-#include "scenario.hpp"
-#include "simulation.hpp"
+#include "plant/erk_plant.hpp"
+#include "plant/plant.hpp"
+#include "run/run.hpp"
+#include "run/sim_controller.hpp"
+#include "studies/montecarlo.hpp"
 
 namespace uuvtrack::python {
 

@@ -13,7 +13,7 @@
 
 #include <pybind11/pybind11.h>
 
-#include "scenario.hpp"
+#include "config/scenario.hpp"
 #include "uuvtrack/core/describe.hpp"
 #include "uuvtrack/core/types.hpp"
 

@@ -81,7 +81,7 @@ def test_timeseries_equals_csv(source_dir, uuvsim, tmp_path):
 
 
 def python_loop(scenario, kind, seconds):
-    """The simulator's loop (src/simulation.cpp, runWith) in Python: the controller sampled
+    """The simulator's loop (src/run/run.cpp, runWith) in Python: the controller sampled
     every T on the true state, the bound plant in between with the thrust held."""
     ctrl = uuvtrack.Controller(scenario.controller_params(kind))
     plant = uuvtrack.sim.Plant(scenario)

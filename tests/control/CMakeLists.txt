@@ -1,5 +1,5 @@
 # Controller and event-trigger tests (label `control`). src/ for the host-side
-# KindController (src/kind_controller.hpp, header-only over the library), which the closed-loop
+# KindController (src/run/kind_controller.hpp, header-only over the library), which the closed-loop
 # and guard tests use to run every kind by name.
 uuvtrack_add_test(NAME test_control
   SOURCES test_trigger.cpp test_loops.cpp test_closed_loop.cpp test_robustness.cpp

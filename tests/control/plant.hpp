@@ -3,7 +3,7 @@
 // fixed-step RK4 (0.01 s substeps) over each control period with the thrust held.
 #include <cmath>
 
-#include "kind_controller.hpp"
+#include "run/kind_controller.hpp"
 #include "uuvtrack/control/controller.hpp"
 #include "uuvtrack/dynamics/model.hpp"
 #include "uuvtrack/kinematics/euler_zyx.hpp"
@@ -105,9 +105,9 @@ struct RunResult {
 
 /// Runs `controller` on the plant for `duration` s with the reference `ref(t)`.
 template <class S, class RefFn>
-inline RunResult runClosedLoop(uuvtrack::KindController<S>& controller, const uuvtrack::Model<S>& plant,
-                               PlantState<S> x, RefFn ref, S duration, S late,
-                               S disturbance_scale) {
+inline RunResult runClosedLoop(uuvtrack::KindController<S>& controller,
+                               const uuvtrack::Model<S>& plant, PlantState<S> x, RefFn ref,
+                               S duration, S late, S disturbance_scale) {
   RunResult res;
   const S T = controller.params().period;
   const int steps = static_cast<int>(std::lround(static_cast<double>(duration / T)));

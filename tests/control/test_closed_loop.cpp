@@ -8,7 +8,7 @@
 #include <type_traits>
 
 #include "plant.hpp"
-#include "kind_controller.hpp"
+#include "run/kind_controller.hpp"
 #include "uuvtrack/control/controller.hpp"
 
 using namespace uuvtrack;

@@ -1,6 +1,6 @@
 // Explicit instantiation of every controller class for float and double, so that every
 // member compiles under the project's warning flags.
-#include "kind_controller.hpp"
+#include "run/kind_controller.hpp"
 #include "uuvtrack/control/controller.hpp"
 #include "uuvtrack/control/static_controller.hpp"
 #include "uuvtrack/control/thruster_controller.hpp"

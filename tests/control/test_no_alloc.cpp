@@ -18,7 +18,7 @@ std::atomic<long> g_eigen_assert_failures{0};
 #include <cstdlib>
 #include <new>
 
-#include "kind_controller.hpp"
+#include "run/kind_controller.hpp"
 #include "uuvtrack/control/controller.hpp"
 #include "uuvtrack/control/static_controller.hpp"
 

@@ -4,7 +4,7 @@
 #include <cstring>
 #include <limits>
 
-#include "kind_controller.hpp"
+#include "run/kind_controller.hpp"
 #include "uuvtrack/control/controller.hpp"
 
 #include "plant.hpp"

@@ -8,7 +8,7 @@
 #include <type_traits>
 
 #include "plant.hpp"
-#include "kind_controller.hpp"
+#include "run/kind_controller.hpp"
 #include "uuvtrack/control/controller.hpp"
 #include "uuvtrack/control/static_controller.hpp"
 
@@ -179,7 +179,8 @@ static_assert(kReportsControllerStatus<DualLoopIsmc<float>>, "status() shape");
 static_assert(kReportsControllerStatus<Pid<double>>, "status() shape");
 static_assert(kReportsControllerStatus<DualLoopPid<float>>, "status() shape");
 static_assert(kReportsControllerStatus<KindController<double>>, "status() shape");
-static_assert(kReportsControllerStatus<Controller<Pid<float>, ForceOutput<float>>>, "status() shape");
+static_assert(kReportsControllerStatus<Controller<Pid<float>, ForceOutput<float>>>,
+              "status() shape");
 static_assert(kReportsControllerStatus<StaticController<float, ControllerKind::kEdlismc>>,
               "status() shape");
 static_assert(kReportsControllerStatus<StaticController<double, ControllerKind::kDlpid>>,

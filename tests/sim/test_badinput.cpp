@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "scenario.hpp"
+#include "config/scenario.hpp"
 
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;

@@ -1,14 +1,16 @@
-// Ocean current in the plant (src/current.hpp, PlantRhs): a vehicle with no thrust drifts
+// Ocean current in the plant (src/plant/current.hpp, PlantRhs): a vehicle with no thrust drifts
 // with the water (nu_r -> 0), the relative-velocity damping against a hand-worked case, and
 // the Gauss-Markov current reproduces by seed.
 #include <catch2/catch.hpp>
 
 #include <cmath>
 
-#include "current.hpp"
-#include "plant.hpp"
-#include "scenario.hpp"
-#include "simulation.hpp"
+#include "config/scenario.hpp"
+#include "output/run_files.hpp"
+#include "plant/current.hpp"
+#include "plant/plant.hpp"
+#include "run/run.hpp"
+#include "run/sim_controller.hpp"
 #include "uuvtrack/dynamics/presets/bluerov2_heavy.hpp"
 #include "uuvtrack/kinematics/euler_zyx.hpp"
 

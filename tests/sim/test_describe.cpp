@@ -13,9 +13,11 @@
 #include <utility>
 #include <vector>
 
-#include "montecarlo.hpp"
-#include "scenario.hpp"
-#include "simulation.hpp"
+#include "config/scenario.hpp"
+#include "output/run_files.hpp"
+#include "run/run.hpp"
+#include "run/sim_controller.hpp"
+#include "studies/montecarlo.hpp"
 #include "uuvtrack/control/controller.hpp"
 
 using namespace uuvtrack;

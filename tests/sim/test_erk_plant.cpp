@@ -8,9 +8,11 @@
 #include <limits>
 #include <string>
 
-#include "erk_plant.hpp"
-#include "plant.hpp"
-#include "simulation.hpp"
+#include "output/run_files.hpp"
+#include "plant/erk_plant.hpp"
+#include "plant/plant.hpp"
+#include "run/run.hpp"
+#include "run/sim_controller.hpp"
 
 using namespace uuvtrack;
 using namespace uuvtrack::sim;

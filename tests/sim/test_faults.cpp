@@ -17,7 +17,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "simulation.hpp"
+#include "output/run_files.hpp"
+#include "run/run.hpp"
+#include "run/sim_controller.hpp"
 #include "uuvtrack/control/controller.hpp"
 
 using namespace uuvtrack;

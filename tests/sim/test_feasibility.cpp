@@ -1,4 +1,4 @@
-// The feasibility check (src/feasibility.hpp): the force a reference needs against the
+// The feasibility check (src/run/feasibility.hpp): the force a reference needs against the
 // thrust limit. Hand-worked cases, the inverse dynamics against a finite difference of the
 // velocity along the reference, no warning for the paper scenarios, and the warning of
 // `uuvsim validate` for a helix too fast for the drag (tests/data/helix_too_fast.yaml).
@@ -15,8 +15,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "feasibility.hpp"
-#include "scenario.hpp"
+#include "config/scenario.hpp"
+#include "run/feasibility.hpp"
 #include "uuvtrack/dynamics/general_model.hpp"
 #include "uuvtrack/dynamics/presets/paper_table1.hpp"
 #include "uuvtrack/kinematics/euler_zyx.hpp"

@@ -7,9 +7,9 @@
 #include <cmath>
 #include <filesystem>
 
+#include "config/scenario.hpp"
 #include "heavy_controller.hpp"
 #include "heavy_helix.hpp"
-#include "scenario.hpp"
 
 using namespace uuvtrack;
 using namespace uuvtrack::sim;

@@ -7,8 +7,10 @@
 
 #include <string>
 
-#include "scenario.hpp"
-#include "simulation.hpp"
+#include "config/scenario.hpp"
+#include "output/run_files.hpp"
+#include "run/run.hpp"
+#include "run/sim_controller.hpp"
 #include "uuvtrack/dynamics/presets/paper_table1.hpp"
 
 using namespace uuvtrack;
@@ -40,7 +42,8 @@ std::pair<int, int> updatesWithAndWithoutLimitEvents(Scenario sc) {
 
 }  // namespace
 
-TEST_CASE("event_at_limit acts on the paper model and on the general model alike", "[sim][trigger]") {
+TEST_CASE("event_at_limit acts on the paper model and on the general model alike",
+          "[sim][trigger]") {
   // Scenario 1 starts 10 m off the helix: the law sits at the thrust limit for seconds, so
   // the limit events fire on any path that has them.
   const Scenario paper = loadScenario(kRoot + "/scenarios/scenario1.yaml");

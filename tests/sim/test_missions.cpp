@@ -5,9 +5,11 @@
 
 #include <string>
 
-#include "feasibility.hpp"
-#include "scenario.hpp"
-#include "simulation.hpp"
+#include "config/scenario.hpp"
+#include "output/run_files.hpp"
+#include "run/feasibility.hpp"
+#include "run/run.hpp"
+#include "run/sim_controller.hpp"
 
 using namespace uuvtrack;
 using namespace uuvtrack::sim;

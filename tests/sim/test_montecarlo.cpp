@@ -19,7 +19,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "montecarlo.hpp"
+#include "studies/montecarlo.hpp"
 
 using namespace uuvtrack;
 using namespace uuvtrack::sim;

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "plant.hpp"
+#include "plant/plant.hpp"
 #include "uuvtrack/kinematics/euler_zyx.hpp"
 
 using namespace uuvtrack;

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "plant.hpp"
+#include "plant/plant.hpp"
 
 using namespace uuvtrack;
 using namespace uuvtrack::sim;

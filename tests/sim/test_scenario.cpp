@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include "scenario.hpp"
+#include "config/scenario.hpp"
 
 using namespace uuvtrack;
 using namespace uuvtrack::sim;

@@ -1,4 +1,4 @@
-// The sensor model (src/sensors.hpp): reproducible by seed, bias and delay exact, losses at
+// The sensor model (src/run/sensors.hpp): reproducible by seed, bias and delay exact, losses at
 // the configured rate, the scenario's `sensors:` section, and the Monte-Carlo noise drawn
 // through the same model as before (one generator, eta_i then nu_i per channel).
 #include <catch2/catch.hpp>
@@ -6,10 +6,12 @@
 #include <cmath>
 #include <vector>
 
-#include "montecarlo.hpp"
-#include "scenario.hpp"
-#include "sensors.hpp"
-#include "simulation.hpp"
+#include "config/scenario.hpp"
+#include "output/run_files.hpp"
+#include "run/run.hpp"
+#include "run/sensors.hpp"
+#include "run/sim_controller.hpp"
+#include "studies/montecarlo.hpp"
 
 using namespace uuvtrack;
 using namespace uuvtrack::sim;

@@ -8,9 +8,11 @@
 #include <fstream>
 #include <string>
 
-#include "plant.hpp"
-#include "scenario.hpp"
-#include "simulation.hpp"
+#include "config/scenario.hpp"
+#include "output/run_files.hpp"
+#include "plant/plant.hpp"
+#include "run/run.hpp"
+#include "run/sim_controller.hpp"
 #include "uuvtrack/dynamics/presets/bluerov2_heavy.hpp"
 
 using namespace uuvtrack;

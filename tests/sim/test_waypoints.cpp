@@ -6,7 +6,7 @@
 #include <cmath>
 #include <string>
 
-#include "scenario.hpp"
+#include "config/scenario.hpp"
 #include "uuvtrack/guidance/trajectory.hpp"
 #include "uuvtrack/guidance/waypoints.hpp"
 

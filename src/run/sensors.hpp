@@ -10,7 +10,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "scenario.hpp"
+#include "config/scenario.hpp"
 
 namespace uuvtrack::sim {
 

@@ -22,8 +22,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "plant_rhs.hpp"
-#include "scenario.hpp"
+#include "config/scenario.hpp"
+#include "plant/plant_rhs.hpp"
 #include "uuvtrack/dynamics/model.hpp"
 
 namespace uuvtrack::sim {

@@ -1,4 +1,4 @@
-#include "montecarlo.hpp"
+#include "studies/montecarlo.hpp"
 
 #include <unistd.h>
 
@@ -18,7 +18,9 @@
 #include <type_traits>
 #include <utility>
 
-#include "simulation.hpp"
+#include "output/run_files.hpp"
+#include "run/run.hpp"
+#include "run/sim_controller.hpp"
 #include "uuvtrack/control/controller.hpp"
 
 namespace uuvtrack::sim {

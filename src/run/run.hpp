@@ -1,20 +1,16 @@
 #pragma once
 /// \file
-/// One closed-loop run: the controller sampled every T on the measured state, the CVODE
-/// plant in between with the sent thrust held. Metrics, CSV and summary.json. Host-only.
+/// One closed-loop run: the controller sampled every T on the measured state, the plant
+/// (CVODE or ERK) in between with the sent thrust held, and the run's figures (errors, events,
+/// saturation, solver statistics). Host-only. The files a run writes: output/run_files.hpp.
 #include <array>
 #include <cstdint>
-#include <filesystem>
 #include <functional>
-#include <memory>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
-#include "plant.hpp"
-#include "scenario.hpp"
-#include "uuvtrack/control/thruster_controller.hpp"
+#include "config/scenario.hpp"
+#include "plant/plant.hpp"
 
 namespace uuvtrack::sim {
 
@@ -48,30 +44,9 @@ struct IntervalFigure {
 /// state stay the true ones.
 using MeasurementHook = std::function<void(double t, Vec6& eta, Vec6& nu)>;
 
-using SimThrusterStatus = ThrusterStatus<double, kSimThrusters>;
-
-/// The controller of one run, whichever vehicle: the library's controllers behind one
-/// host-side interface (virtual here; the library itself has none). For the paper model the
-/// run-time facade Controller<double>; for the general model the ISMC kinds with
-/// GeneralModel in the speed loop; with thrusters a ThrusterController around the kind's
-/// law (allocation, the per-thruster or per-DoF gate).
-class SimController {
- public:
-  virtual ~SimController() = default;
-  /// One control period; returns tau_sent [N, N m] (B u_sent with thrusters).
-  virtual const Vec6& update(double t, const Vec6& eta, const Vec6& nu,
-                             const Reference<double>& ref) = 0;
-  virtual const ControllerStatus<double>& status() const = 0;
-  /// The thrusters' status (u_sent, sent, ...); nullptr without thrusters.
-  virtual const SimThrusterStatus* thrusters() const { return nullptr; }
-};
-
-/// The controller runScenario() uses for `kind` on this scenario's vehicle.
-std::unique_ptr<SimController> makeController(const Scenario& scenario, ControllerKind kind);
-
 /// Options of one run beyond the scenario.
 struct RunOptions {
-  /// Empty: the scenario's `sensors:` (src/sensors.hpp), or the true state without them.
+  /// Empty: the scenario's `sensors:` (src/run/sensors.hpp), or the true state without them.
   /// Set: this hook instead of the scenario's sensors.
   MeasurementHook measure;
   bool keep_rows = true;  ///< false: only the figures (Monte-Carlo), no per-sample rows
@@ -120,36 +95,5 @@ bool withinClaims(const PerErrorFigure<ErrorStats>& errors, const Claims& claims
 /// Runs one controller on one scenario. Never throws for numerical failure (see ok).
 RunResult runScenario(const Scenario& scenario, ControllerKind kind,
                       const RunOptions& options = {});
-
-/// summary.json content.
-nlohmann::ordered_json summaryJson(const Scenario& scenario, const RunResult& run);
-
-/// Writes timeseries.csv and summary.json into `dir` (created).
-void writeRunFiles(const Scenario& scenario, const RunResult& run,
-                   const std::filesystem::path& dir);
-
-/// Called with the temporary folder after both files are written, before the rename (tests
-/// inject failures here).
-using BeforeCommitHook = std::function<void(const std::filesystem::path& tmp)>;
-
-/// Writes into a temporary sibling of out_root/<scenario>/<controller> and renames it into
-/// place (replacing an older result). Returns the final folder. On any failure the
-/// temporary folder is removed and an older result is left as it was. First removes what a
-/// killed run left in out_root/<scenario>: hidden .<controller>.tmp.<pid> folders, and
-/// .<controller>.old.<pid> ones (put back as <controller> when that is missing), for pids
-/// that are not alive (docs/simulator.md, "Atomic output").
-std::filesystem::path writeRunAtomically(const Scenario& scenario, const RunResult& run,
-                                         const std::filesystem::path& out_root,
-                                         const BeforeCommitHook& before_commit = {});
-
-/// The CSV header (column names with units); with thrusters, the per-thruster columns
-/// u_i[N], thrust_i[N] and trig_t_i follow the others; with a current, current_n, current_e,
-/// current_d [m/s] after those.
-std::string csvHeader(bool thrusters = false, bool current = false);
-
-/// Writes `content` to a temporary sibling of `path` and renames it over `path`, so `path`
-/// is either absent, the old file or the complete new one. Throws std::runtime_error. First
-/// removes the .<file>.tmp.<pid>.<n> siblings of processes that are not alive.
-void writeFileAtomically(const std::filesystem::path& path, const std::string& content);
 
 }  // namespace uuvtrack::sim

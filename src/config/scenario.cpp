@@ -1,4 +1,4 @@
-#include "scenario.hpp"
+#include "config/scenario.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -18,8 +18,8 @@
 #include <limits>
 #include <string>
 
-#include "current.hpp"
-#include "scenario.hpp"
+#include "config/scenario.hpp"
+#include "plant/current.hpp"
 #include "uuvtrack/dynamics/general_model.hpp"
 #include "uuvtrack/dynamics/model.hpp"
 #include "uuvtrack/kinematics/euler_zyx.hpp"

@@ -1,4 +1,4 @@
-#include "erk_plant.hpp"
+#include "plant/erk_plant.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,8 +9,8 @@
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 
-#include "sundials_compat.hpp"
-#include "sundials_plant_impl.hpp"
+#include "plant/sundials_compat.hpp"
+#include "plant/sundials_plant_impl.hpp"
 
 namespace uuvtrack::sim {
 

@@ -8,9 +8,9 @@
 #include <memory>
 #include <string>
 
-#include "plant_rhs.hpp"
-#include "scenario.hpp"
-#include "sundials_plant.hpp"
+#include "config/scenario.hpp"
+#include "plant/plant_rhs.hpp"
+#include "plant/sundials_plant.hpp"
 
 namespace uuvtrack::sim {
 

@@ -22,7 +22,7 @@
 #include <sundials/sundials_types.h>
 
 #if !defined(SUNDIALS_VERSION_MAJOR) || SUNDIALS_VERSION_MAJOR < 6 || SUNDIALS_VERSION_MAJOR >= 8
-#error "uuvtrack needs SUNDIALS >= 6.0 and < 8 (see src/sundials_compat.hpp)"
+#error "uuvtrack needs SUNDIALS >= 6.0 and < 8 (see src/plant/sundials_compat.hpp)"
 #endif
 
 namespace uuvtrack::sim::sundials {

@@ -8,8 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "current.hpp"
-#include "error_figures.hpp"
+#include "config/error_figures.hpp"
+#include "plant/current.hpp"
 #include "uuvtrack/allocation/thruster_setup.hpp"
 #include "uuvtrack/control/controller_params.hpp"
 #include "uuvtrack/control/controller_presets.hpp"
@@ -123,7 +123,7 @@ struct Disturbance {
 };
 
 /// The `sensors:` section: what the controller measures instead of the true state
-/// (src/sensors.hpp applies it; docs/simulator.md, "Sensors"). The defaults change nothing.
+/// (src/run/sensors.hpp applies it; docs/simulator.md, "Sensors"). The defaults change nothing.
 struct SensorParams {
   using Scalar = double;
   Vec6 noise_eta = Vec6::Zero();  ///< Gaussian sigma on eta [m, rad]

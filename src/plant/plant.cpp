@@ -1,4 +1,4 @@
-#include "plant.hpp"
+#include "plant/plant.hpp"
 
 #include <cmath>
 #include <cstdlib>
@@ -11,8 +11,8 @@
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
-#include "sundials_compat.hpp"
-#include "sundials_plant_impl.hpp"
+#include "plant/sundials_compat.hpp"
+#include "plant/sundials_plant_impl.hpp"
 
 namespace uuvtrack::sim {
 

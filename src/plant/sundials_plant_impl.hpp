@@ -11,8 +11,8 @@
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 
-#include "sundials_compat.hpp"
-#include "sundials_plant.hpp"
+#include "plant/sundials_compat.hpp"
+#include "plant/sundials_plant.hpp"
 
 namespace uuvtrack::sim {
 

@@ -13,8 +13,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "scenario.hpp"
-#include "sensors.hpp"
+#include "config/scenario.hpp"
+#include "run/sensors.hpp"
 #include "uuvtrack/core/describe.hpp"
 
 namespace uuvtrack::sim {

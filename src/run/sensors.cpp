@@ -1,4 +1,4 @@
-#include "sensors.hpp"
+#include "run/sensors.hpp"
 
 #include <cmath>
 

@@ -11,7 +11,7 @@
 #include <yaml-cpp/yaml.h>
 #include <nlohmann/json.hpp>
 
-#include "scenario.hpp"
+#include "config/scenario.hpp"
 
 namespace uuvtrack::sim {
 

@@ -1,4 +1,4 @@
-#include "feasibility.hpp"
+#include "run/feasibility.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "scenario.hpp"
+#include "config/scenario.hpp"
 #include "uuvtrack/dynamics/model.hpp"
 #include "uuvtrack/guidance/reference.hpp"
 #include "uuvtrack/kinematics/euler_zyx.hpp"

@@ -1,0 +1,35 @@
+#pragma once
+/// \file
+/// The controller of one run, whichever vehicle: the library's controllers behind one
+/// host-side interface (virtual here; the library itself has none). Host-only.
+#include <memory>
+
+#include "config/scenario.hpp"
+#include "uuvtrack/control/controller_base.hpp"
+#include "uuvtrack/control/thruster_output.hpp"
+#include "uuvtrack/guidance/reference.hpp"
+
+namespace uuvtrack::sim {
+
+using SimThrusterStatus = ThrusterStatus<double, kSimThrusters>;
+
+/// The controller of one run, whichever vehicle: the library's controllers behind one
+/// host-side interface (virtual here; the library itself has none). For the paper model
+/// KindController<double> (the kind chosen at run time); for the general model the ISMC
+/// kinds with GeneralModel in the speed loop behind ForceOutput; with thrusters a
+/// ThrusterController around the kind's law (allocation, the per-thruster or per-DoF gate).
+class SimController {
+ public:
+  virtual ~SimController() = default;
+  /// One control period; returns tau_sent [N, N m] (B u_sent with thrusters).
+  virtual const Vec6& update(double t, const Vec6& eta, const Vec6& nu,
+                             const Reference<double>& ref) = 0;
+  virtual const ControllerStatus<double>& status() const = 0;
+  /// The thrusters' status (u_sent, sent, ...); nullptr without thrusters.
+  virtual const SimThrusterStatus* thrusters() const { return nullptr; }
+};
+
+/// The controller runScenario() uses for `kind` on this scenario's vehicle.
+std::unique_ptr<SimController> makeController(const Scenario& scenario, ControllerKind kind);
+
+}  // namespace uuvtrack::sim
