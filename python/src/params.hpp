@@ -13,13 +13,18 @@
 
 #include <pybind11/pybind11.h>
 
-#include "scenario.hpp"
+#include "config/scenario.hpp"
 #include "uuvtrack/core/describe.hpp"
 #include "uuvtrack/core/types.hpp"
 
 namespace uuvtrack::python {
 
 namespace py = pybind11;
+
+/// A Python number (int, float, numpy scalar; not bool, not str) as a double.
+bool toDouble(const py::handle& value, double& out);
+/// The name of a value's type ("str"), for messages.
+std::string typeName(const py::handle& value);
 
 /// A parameter dict that cannot be used; what() is "ORIGIN: key 'a.b[i]': message" (the
 /// scenario reader's form without the line). Raised in Python as uuvtrack.ParameterError.
