@@ -97,8 +97,8 @@ target_include_directories(uuvtrack_fw_c PRIVATE c_api)
 # The 8-thruster image: the budgeted controller step (heavy_step.cpp) at -O2 like every TU
 # of the other images; the one-time construction and validation, the example plant, the
 # program around the step and the trace formatter at -Os (heavy_setup.cpp, main_thrusters.cpp,
-# run_report.cpp): it costs that code speed it does not need and saves the 3 KB of text the
-# image needs (docs/firmware.md). heavy_step.cpp comes first on the link line so that the
+# run_report.cpp): it costs that code speed it does not need and saves text
+# (docs/firmware.md). heavy_step.cpp comes first on the link line so that the
 # linker keeps its -O2 copies of the template code several TUs instantiate.
 set_source_files_properties(src/heavy_setup.cpp src/main_thrusters.cpp src/run_report.cpp
                             PROPERTIES COMPILE_OPTIONS "-Os")

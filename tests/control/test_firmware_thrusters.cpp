@@ -103,7 +103,8 @@ TEST_CASE("Firmware thrusters: float step follows double, the image's build equa
       ref_f.eta_d = ref.eta_d.cast<float>();
       ref_f.eta_d_dot = ref.eta_d_dot.cast<float>();
       ref_f.eta_d_ddot = ref.eta_d_ddot.cast<float>();
-      const auto u_f = flt.update(static_cast<float>(t), eta.cast<float>(), nu.cast<float>(), ref_f);
+      const auto u_f =
+          flt.update(static_cast<float>(t), eta.cast<float>(), nu.cast<float>(), ref_f);
       // Bit for bit: the image's construction is the factory's controller.
       CHECK(image.update(static_cast<float>(t), eta.cast<float>(), nu.cast<float>(), ref_f) == u_f);
       CHECK(image.outputStatus().sent == flt.outputStatus().sent);

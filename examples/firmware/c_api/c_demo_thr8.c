@@ -164,8 +164,7 @@ int main(void) {
    * on a simplified Heavy: diagonal rigid-body plus added mass, linear plus quadratic damping
    * (the preset's numbers), 2 N net weight, no Coriolis, eta_dot = nu (small angles), force =
    * published tcm x u. The error must shrink, the thrusts stay within the limits and the gate
-   * must save at least half of the commands (the scenario's trigger: measured 187 of 808
-   * sent; sigma 0.1, xi 1 N and the static rule sent 650). */
+   * must save at least half of the commands. */
   const float mass[6] = {19.0f, 26.2f, 28.1f, 0.28f, 0.28f, 0.28f};
   const float damp_lin[6] = {4.03f, 6.22f, 5.18f, 0.07f, 0.07f, 0.07f};
   const float damp_quad[6] = {18.18f, 21.66f, 36.99f, 1.55f, 1.55f, 1.55f};

@@ -1,6 +1,6 @@
 /* C-callable facade over one statically allocated 8-thruster controller (the float EDLISMC
- * of the BlueROV2 Heavy: ThrusterController<ThrusterIsmc<float, 8>, 8> with the per-thruster
- * gate and direction-preserving scaling fixed at compile time, src/heavy_controller.hpp).
+ * of the BlueROV2 Heavy: ThrusterController<ThrusterIsmc<float, 8>, 8, 14> with the
+ * per-thruster gate and direction-preserving scaling of its setup, src/heavy_controller.hpp).
  * It returns the thrust command of each thruster and whether it was sent at this step: what
  * goes on the bus to the thruster controllers. No heap, no exceptions; not reentrant (one
  * controller per program, called from one context).

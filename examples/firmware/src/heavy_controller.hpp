@@ -8,9 +8,8 @@
 //
 // The numbers are those of scenarios/bluerov2_helix.yaml (its `controllers.edlismc` gains
 // and trigger, its `thrusters` overrides of the vehicle file's sigma and xi), so that the
-// firmware runs the controller the simulator documents (docs/lab/bluerov2-gains.md: how the gains
-// were found; `uuvsim run scenarios/bluerov2_helix.yaml` sends 20.0 % of the thruster
-// commands). Rates per channel (x y z phi theta psi, u v w p q r):
+// firmware runs the controller the simulator documents (docs/lab/bluerov2-gains.md: how the
+// gains were found). Rates per channel (x y z phi theta psi, u v w p q r):
 //   location: alpha1 = [1.9 1.9 1.9 13 13 13],
 //             alpha2 = [0.456 0.456 0.456 10.304 3.904 4.647],
 //             eps    = [1.5 1.5 1.5 1.561 2.225 1.108]

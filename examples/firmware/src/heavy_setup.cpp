@@ -16,8 +16,7 @@ Config defaultConfig() {
   // Aggregate initialisation from prvalues: the presets are built in place (no copies of
   // the kilobyte-sized parameter sets on the stack).
   Config c{uuvtrack::ControllerParams<float>{}, uuvtrack::bluerov2HeavyWu2018<float>(), Setup{}};
-  // One table copied into the six vectors (36 comma-initialised elements cost 32-48 B more
-  // text; the C facade's image has 128 B left, docs/firmware.md).
+  // One table copied into the six vectors (smaller than 36 comma-initialised elements).
   static constexpr float kGains[6][6] = {
       {1.9f, 1.9f, 1.9f, 13.0f, 13.0f, 13.0f},            // location alpha1
       {0.456f, 0.456f, 0.456f, 10.304f, 3.904f, 4.647f},  // location alpha2

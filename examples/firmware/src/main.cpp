@@ -112,8 +112,7 @@ __attribute__((noinline)) void run(fw_line& line, char tag, DualLoop& controller
 
   for (int k = 0; k <= fw::kSteps; ++k) {
     const Scalar t = Scalar(k) * fw::kPeriod;
-    if (k % fw::kTraceEvery == 0)
-      fw::traceLine(line, tag, t, eta, controller.outputStatus().count);
+    if (k % fw::kTraceEvery == 0) fw::traceLine(line, tag, t, eta, controller.outputStatus().count);
     if (k == fw::kSteps) break;
 
     const uuvtrack::Reference<Scalar> ref = fw::reference(t);

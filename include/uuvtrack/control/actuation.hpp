@@ -60,9 +60,7 @@ class AllocatedActuation {
   /// allocator assumed ok(); tau_max > 0 [N, N m]; method: how limits are met.
   AllocatedActuation(const Alloc& allocator, Scalar tau_max,
                      SaturationMethod method = SaturationMethod::kScale)
-      : alloc_(allocator),
-        tau_max_(tau_max),
-        method_(method) {
+      : alloc_(allocator), tau_max_(tau_max), method_(method) {
     last_.u.setZero();
     last_.achieved.setZero();
   }

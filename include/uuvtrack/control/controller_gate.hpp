@@ -1,9 +1,9 @@
 #pragma once
 /// \file
-/// The one builder of a controller's event-trigger gate. Every controller (GatedController,
-/// StaticController, the Controller facade, ThrusterController and the simulator's paths)
-/// builds its gate here, so that a rule of the trigger section (thresholds, dwell, policy,
-/// limit events) means the same on every path.
+/// The one builder of a controller's event-trigger gate. Both outputs of Controller<Law,
+/// Output> (ForceOutput, ThrusterOutput), and so every controller on every path, build their
+/// gates here, so that a rule of the trigger section (thresholds, dwell, policy, limit
+/// events) means the same everywhere.
 #include "uuvtrack/control/controller_params.hpp"
 #include "uuvtrack/trigger/event_trigger_gate.hpp"
 

@@ -182,10 +182,10 @@ struct PidParams {
 template <class Scalar_>
 struct DualLoopPidParams {
   using Scalar = Scalar_;
-  Vector6<Scalar> kp_location = vec6<Scalar>(0.204, 2.49);     ///< [1/s]
+  Vector6<Scalar> kp_location = vec6<Scalar>(0.204, 2.49);      ///< [1/s]
   Vector6<Scalar> ki_location = vec6<Scalar>(0.0136, 0.00866);  ///< [1/s^2]
-  Vector6<Scalar> kp_speed = vec6<Scalar>(1420.0, 65.5);       ///< [N s/m, N m s/rad]
-  Vector6<Scalar> ki_speed = vec6<Scalar>(8610.0, 494.0);      ///< [N/m, N m/rad]
+  Vector6<Scalar> kp_speed = vec6<Scalar>(1420.0, 65.5);        ///< [N s/m, N m s/rad]
+  Vector6<Scalar> ki_speed = vec6<Scalar>(8610.0, 494.0);       ///< [N/m, N m/rad]
 
   template <class Self, class V>
   static void describe(Self& p, V& v) {

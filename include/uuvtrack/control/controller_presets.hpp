@@ -37,7 +37,7 @@ inline ControllerParams<Scalar> table2ControllerParams() {
   p.trigger.sigma = vec6<Scalar>(0.01, 0.01);
   p.trigger.xi = vec6<Scalar>(10.0, 10.0);
   p.trigger.policy = TriggerPolicyParams<Scalar>::paper();  // the static rule, eq. (39)-(41)
-  p.ismc.coupling = CouplingAcceleration::kMeasured;  // eq. (33)-(38) as printed
+  p.ismc.coupling = CouplingAcceleration::kMeasured;        // eq. (33)-(38) as printed
   const Vector6<Scalar> tau_dM = vec6<Scalar>(10, 9, 3, 4, 2, 6);
   const Scalar tau_M = Scalar(200);
   const Vector6<Scalar> m_jj =
@@ -71,8 +71,9 @@ constexpr bool presetAppliesTo(ControllerPreset preset, ControllerKind kind) {
 /// The parameters of `preset` with `kind` set (presetAppliesTo(preset, kind) assumed).
 template <class Scalar>
 inline ControllerParams<Scalar> controllerPreset(ControllerPreset preset, ControllerKind kind) {
-  ControllerParams<Scalar> p =
-      preset == ControllerPreset::kTable2 ? table2ControllerParams<Scalar>() : ControllerParams<Scalar>{};
+  ControllerParams<Scalar> p = preset == ControllerPreset::kTable2
+                                   ? table2ControllerParams<Scalar>()
+                                   : ControllerParams<Scalar>{};
   p.kind = kind;
   return p;
 }

@@ -39,8 +39,7 @@ class ForceOutput {
 
   /// event_triggered: the gate applies params.trigger (with limit events at params.tau_max);
   /// otherwise every accepted sample sends every channel and the counters count samples.
-  ForceOutput(const ControllerParams<Scalar>& params, const Setup& /*setup*/,
-              bool event_triggered)
+  ForceOutput(const ControllerParams<Scalar>& params, const Setup& /*setup*/, bool event_triggered)
       : gate_(makeDofGate(params, event_triggered)) {}
 
   const Vec6& send(Scalar t, const Vec6& tau_computed, std::array<bool, 6>& triggered) {
