@@ -49,7 +49,8 @@ pybind11_add_module(uuvtrack_python MODULE NO_EXTRAS
   src/params.cpp
   src/bind_control.cpp
   src/bind_model.cpp
-  src/bind_sim.cpp)
+  src/bind_sim.cpp
+  src/bind_names.cpp)
 set_target_properties(uuvtrack_python PROPERTIES
   OUTPUT_NAME uuvtrack
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -2,38 +2,44 @@
 """Updates sent against success rate for each trigger policy over a sweep of its parameter.
 
 For both paper scenarios and each point of the sweep below, EDLISMC runs the Monte-Carlo set
-of docs/results.md (`uuvsim montecarlo`, its default perturbations, seed 1) and the nominal
-scenario;
-DLISMC's Monte-Carlo success rate is the time-triggered reference. The scenario variants are
-`uuvsim dump --json` of the scenario with controllers.edlismc.trigger changed (JSON is
-YAML: uuvsim reads them as they are), so the rest of the configuration is the library's.
+of docs/results.md (uuvtrack.sim.montecarlo, as `uuvsim montecarlo`: its default
+perturbations, seed 1) and the nominal scenario (uuvtrack.sim.run); DLISMC's Monte-Carlo
+success rate is the time-triggered reference. The scenario variants are the scenario's
+Scenario.to_dict() (the dump of `uuvsim dump --json`) with controllers.edlismc.trigger
+changed, so the rest of the configuration is the library's. Everything runs in-process,
+through the Python module uuvtrack.
 
-Usage:
-    scripts/trigger_pareto.py [--runs 200] [--data docs/results/trigger_pareto.json]
-                              [--png docs/results/trigger_pareto.png] [-- extra montecarlo options]
+Usage (PYTHONPATH at the module of a build with UUVTRACK_BUILD_PYTHON=ON, the interpreter it
+was built for, as python/tests and ctest run it):
+    PYTHONPATH=build/default/python /usr/bin/python3 scripts/trigger_pareto.py [--runs 200]
+        [--data docs/results/trigger_pareto.json] [--png docs/results/trigger_pareto.png]
+        [-- extra montecarlo options, as `uuvsim montecarlo` spells them: --param-spread 0.1]
 
 Writes the data (--data, with the command and the machine), prints the Markdown table and
 draws the figure (matplotlib; re-run under /usr/bin/python3 if needed). docs/results.md
 holds the table of the stored data: `python3 scripts/results.py --pareto` runs this sweep
 and re-assembles it, `python3 scripts/results.py` re-assembles it from the stored data.
-The figure alone, from written data: --plot-only PNG --from DATA.
-The uuvsim binary: $UUVSIM, else build/release/apps/uuvsim.
+The figure alone, from written data: --plot-only PNG --from DATA (no module needed, nor
+for table(), which results.py calls on the stored data).
 """
 import argparse
 import json
 import os
-import shutil
 import subprocess
 import sys
-import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from uuvtrack_results import claims_missed, machine, summary_claims, summary_final_max, \
-    write_json  # noqa: E402
+from uuvtrack_results import PAPER_SCENARIOS, ROOT, claims_missed, controller_kind, error_keys, \
+    machine, montecarlo_keywords, run_summary, scenario_dict, scenario_channel_samples, summary_claims, \
+    summary_final_max, uuvtrack_module, write_json  # noqa: E402
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-SIM = os.environ.get("UUVSIM", os.path.join(ROOT, "build", "release", "apps", "uuvsim"))
-SCENARIOS = ("scenario1", "scenario2")
+SCENARIOS = PAPER_SCENARIOS
+# The controller swept (its trigger) and the time-triggered reference.
+SWEPT, REFERENCE = "edlismc", "dlismc"
+# The channel samples (samples x six channels) of each scenario when a data file does not say
+# (written before the `channel_samples` entry; the paper scenarios' 1000 samples). New data
+# carry them from the scenario (uuvtrack_results.scenario_channel_samples).
+STORED_SAMPLES = 6000
 
 # (label, policy section, scale of the default xi), around the library's default gains and
 # thresholds. Every point names the whole rule, so that the default's own policy does not
@@ -64,47 +70,63 @@ def point_name(policy, scale):
 
 
 def variant(scenario, policy, scale):
-    doc = json.loads(subprocess.run([SIM, "dump", "--json", os.path.join(ROOT, "scenarios", scenario + ".yaml")],
-                                    check=True, capture_output=True, text=True).stdout)
-    trig = doc["controllers"]["edlismc"]["trigger"]
+    """The scenario as a dict with EDLISMC's xi scaled and its policy section updated."""
+    doc = scenario_dict(scenario)
+    trig = doc["controllers"][controller_kind(SWEPT)]["trigger"]
     trig["xi"] = [x * scale for x in trig["xi"]]
     trig["policy"].update(policy)
     return doc
 
 
-def montecarlo(path, controller, runs, extra, workdir):
-    out = os.path.join(workdir, controller + "-mc.json")
-    subprocess.run([SIM, "montecarlo", path, "--runs", str(runs), "--seed", "1", "--controller", controller,
-                    "--out", out] + extra, check=True, capture_output=True, text=True)
-    return json.load(open(out))["summary"]["controllers"][controller]
+def montecarlo(scenario, controller, runs, extra):
+    """The Monte-Carlo summary of one controller (seed 1, `extra` the keywords of
+    uuvtrack.sim.montecarlo beyond runs, seed and controllers)."""
+    doc = uuvtrack_module().sim.montecarlo(scenario, runs=runs, seed=1, controllers=[controller],
+                                           jobs=2, **extra)
+    return doc["summary"]["controllers"][controller]
 
 
-def nominal(path, workdir, name):
-    subprocess.run([SIM, "run", path, "--controller", "edlismc", "--out", workdir + "/o"],
-                   check=True, capture_output=True, text=True)
-    s = json.load(open(os.path.join(workdir, "o", name, "edlismc", "summary.json")))
-    met = not any(claims_missed(summary_final_max(s), summary_claims(s)))
+def nominal(scenario):
+    """EDLISMC's nominal run: its updates and whether it meets the claims."""
+    s = run_summary(scenario, controller_kind(SWEPT))
+    if s is None:
+        sys.exit("trigger_pareto.py: a nominal run failed")
+    keys = error_keys()
+    met = not any(claims_missed(summary_final_max(s, keys), summary_claims(s, keys)))
     return {"triggers": sum(s["triggers"].values()), "claims_met": met}
 
 
+def samples_of(results, s):
+    """The channel samples of scenario s in a data document (STORED_SAMPLES when it predates
+    the `channel_samples` entry)."""
+    return results.get("channel_samples", {}).get(s, STORED_SAMPLES)
+
+
+def of_samples(results):
+    """The scenarios' channel samples as the table says it ("6000"; joined by "/" if they differ)."""
+    return "/".join(str(n) for n in sorted({samples_of(results, s) for s in SCENARIOS}))
+
+
 def table(results):
+    n = of_samples(results)
     lines = ["Per trigger policy and parameter: EDLISMC's Monte-Carlo success rate (every claim met, "
              f"{results['runs']} runs, seed 1, the perturbations of the Monte-Carlo table) and the median of the "
-             "updates sent (of 6000), then the nominal run's updates and whether it meets the claims. "
-             "DLISMC (time-triggered, 6000 updates) for reference.", "",
+             f"updates sent (of {n}), then the nominal run's updates and whether it meets the claims. "
+             f"DLISMC (time-triggered, {n} updates) for reference.", "",
              "| policy | S1 success | S1 median updates | S1 nominal | S2 success | S2 median updates | S2 nominal |",
              "|---|---:|---:|---:|---:|---:|---:|"]
     ref = results["dlismc"]
     lines.append("| DLISMC (time-triggered) | " + " | ".join(
-        f"{100 * ref[s]:.1f} % | 6000 | 6000" for s in SCENARIOS) + " |")
+        f"{100 * ref[s]:.1f} % | {samples_of(results, s)} | {samples_of(results, s)}" for s in SCENARIOS) + " |")
     for p in results["points"]:
         cells = []
         for s in SCENARIOS:
             r = p[s]
-            nom = f"{r['nominal']['triggers']} ({100 * r['nominal']['triggers'] / 6000:.1f} %)" + \
+            total = samples_of(results, s)
+            nom = f"{r['nominal']['triggers']} ({100 * r['nominal']['triggers'] / total:.1f} %)" + \
                 ("" if r["nominal"]["claims_met"] else " **misses**")
             cells.append(f"{100 * r['success_rate']:.1f} % | {r['median_updates']:.0f} "
-                         f"({100 * r['median_updates'] / 6000:.1f} %) | {nom}")
+                         f"({100 * r['median_updates'] / total:.1f} %) | {nom}")
         name = p["name"] + (" **(default)**" if p.get("is_default") else "")
         lines.append(f"| {name} | " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
@@ -129,11 +151,11 @@ def plot(results, png, data):
         for kind in markers:
             pts = sorted((p for p in results["points"] if p["kind"] == kind),
                          key=lambda p: p[s]["median_updates"])
-            ax.plot([100 * p[s]["median_updates"] / 6000 for p in pts], [100 * p[s]["success_rate"] for p in pts],
+            ax.plot([100 * p[s]["median_updates"] / samples_of(results, s) for p in pts], [100 * p[s]["success_rate"] for p in pts],
                     markers[kind], label=kind)
         ax.axhline(100 * results["dlismc"][s], color="k", ls="--", lw=1, label="DLISMC (100 % updates)")
         ax.set_title(s)
-        ax.set_xlabel("median updates sent [% of 6000]")
+        ax.set_xlabel(f"median updates sent [% of {samples_of(results, s)}]")
         ax.grid(alpha=0.3)
     axes[0].set_ylabel("Monte-Carlo success rate [%]")
     axes[1].legend(loc="lower right")
@@ -148,41 +170,37 @@ def main():
     ap.add_argument("--png", default=os.path.join(ROOT, "docs", "results", "trigger_pareto.png"))
     ap.add_argument("--plot-only")
     ap.add_argument("--from", dest="source")
-    ap.add_argument("extra", nargs="*", help="options passed to uuvsim montecarlo (after --)")
+    ap.add_argument("extra", nargs="*", help="Monte-Carlo options as uuvsim montecarlo spells them "
+                    "(after --), read through uuvtrack.sim.montecarlo_options()")
     args = ap.parse_args()
     if args.plot_only:
         plot(json.load(open(args.source)), args.plot_only, args.source)
         return 0
-    if not os.path.exists(SIM):
-        sys.exit(f"uuvsim not found at {SIM} (build the release preset or set UUVSIM)")
+    uuvtrack_module()  # or an exit naming how to find the module
+    try:
+        extra = montecarlo_keywords(args.extra)
+    except ValueError as e:
+        sys.exit(f"trigger_pareto.py: {e}")
     os.makedirs(os.path.dirname(os.path.abspath(args.data)), exist_ok=True)
     command = "python3 scripts/trigger_pareto.py --runs " + str(args.runs) + \
         ("" if not args.extra else " -- " + " ".join(args.extra))
     results = {"command": command, "machine": machine(), "runs": args.runs, "extra": args.extra,
-               "dlismc": {}, "points": []}
-    work = tempfile.mkdtemp(prefix="uuvpareto-")
-    try:
+               "channel_samples": {s: scenario_channel_samples(s) for s in SCENARIOS}, "dlismc": {}, "points": []}
+    for s in SCENARIOS:
+        results["dlismc"][s] = montecarlo(scenario_dict(s), controller_kind(REFERENCE), args.runs,
+                                          extra)["success_rate"]
+    default = variant(SCENARIOS[0], {}, 1.0)["controllers"][SWEPT]["trigger"]["policy"]
+    for kind, policy, scale in SWEEP:
+        point = {"name": point_name(policy, scale), "kind": kind, "policy": policy, "xi_scale": scale,
+                 "is_default": scale == 1.0 and all(default.get(k) == v for k, v in policy.items())}
         for s in SCENARIOS:
-            path = os.path.join(ROOT, "scenarios", s + ".yaml")
-            results["dlismc"][s] = montecarlo(path, "dlismc", args.runs, args.extra, work)["success_rate"]
-        default = variant(SCENARIOS[0], {}, 1.0)["controllers"]["edlismc"]["trigger"]["policy"]
-        for kind, policy, scale in SWEEP:
-            point = {"name": point_name(policy, scale), "kind": kind, "policy": policy, "xi_scale": scale,
-                     "is_default": scale == 1.0 and all(default.get(k) == v for k, v in policy.items())}
-            for s in SCENARIOS:
-                d = tempfile.mkdtemp(dir=work)
-                doc = variant(s, policy, scale)
-                path = os.path.join(d, s + ".json")
-                with open(path, "w") as f:
-                    json.dump(doc, f)
-                mc = montecarlo(path, "edlismc", args.runs, args.extra, d)
-                point[s] = {"success_rate": mc["success_rate"], "median_updates": mc["triggers"]["p50"],
-                            "nominal": nominal(path, d, doc["name"])}
-            results["points"].append(point)
-            print(point["name"], {s: (point[s]["success_rate"], point[s]["median_updates"]) for s in SCENARIOS},
-                  flush=True)
-    finally:
-        shutil.rmtree(work, ignore_errors=True)
+            doc = variant(s, policy, scale)
+            mc = montecarlo(doc, controller_kind(SWEPT), args.runs, extra)
+            point[s] = {"success_rate": mc["success_rate"], "median_updates": mc["triggers"]["p50"],
+                        "nominal": nominal(doc)}
+        results["points"].append(point)
+        print(point["name"], {s: (point[s]["success_rate"], point[s]["median_updates"]) for s in SCENARIOS},
+              flush=True)
     # Written whole (a temporary file, then renamed), so that a failed run leaves the old data.
     write_json(args.data, results)
     print(table(results))

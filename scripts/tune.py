@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
 """Gain search and trigger/error trade-off for EDLISMC on the paper's two scenarios.
 
-Runs the uuvsim binary on copies of scenarios/scenario1.yaml and scenario2.yaml whose
-`controllers:` block is replaced by `edlismc:` and `dlismc:` overrides (DLISMC with the same
-gains). A parameter point is a small dict (rates per loop and per translational/rotational
+Runs the simulator in-process (the Python module uuvtrack: uuvtrack.sim.run and
+uuvtrack.sim.montecarlo) on copies of scenarios/scenario1.yaml and scenario2.yaml, as dicts,
+whose `controllers:` block is replaced by `edlismc:` and `dlismc:` sections (DLISMC with the
+same gains; the values rounded to six significant digits). A parameter point is a small dict (rates per loop and per translational/rotational
 group, per-channel xi and the trigger rule):
 
     Kl_t, Kl_r    location alpha2/alpha1 [1/s]      el_t, el_r   location eps [1/s]
@@ -20,7 +21,9 @@ group, per-channel xi and the trigger rule):
 A rate may also be a list of three, one per axis (u v w for _t, p q r for _r): the
 robust search's steps change one axis at a time ("Kl_r@q") as well as the whole group.
 
-Usage:
+Usage (the module of a build with UUVTRACK_BUILD_PYTHON=ON, the default preset's, and
+the interpreter it was built for, as python/tests and ctest run it):
+    export PYTHONPATH=build/default/python; alias tune='/usr/bin/python3 scripts/tune.py'
     scripts/tune.py show POINT.json            evaluate one point on both scenarios
     scripts/tune.py search --seed S --random N --local M [--margin 0.8] [--out BEST.json]
     scripts/tune.py robust [--start POINT.json] [--iterations N] [--mc-runs R] ...
@@ -39,35 +42,77 @@ The objective of `search`: minimise the larger of the two scenarios' EDLISMC tri
 subject to every error claim met with final_max <= margin x claim.
 """
 import argparse
-import contextlib
 import functools
 import json
 import math
 import os
 import random
-import shutil
 import statistics
-import subprocess
 import sys
-import tempfile
-from multiprocessing import Pool
+# Threads, not processes: uuvtrack.sim.run and montecarlo release the GIL while they simulate.
+from multiprocessing.pool import ThreadPool as Pool
 
-from uuvtrack_results import ERROR_FIGURES, ERROR_KEYS, MissingBlock, claims_missed, error_heading, \
-    read_json, replace_block, summary_claims, summary_final_max
-
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from uuvtrack_results import PAPER_SCENARIOS, MissingBlock, claims_missed, \
+    controller_kind, error_heading, error_keys, replace_block, report_figures, run_summary, scenario_dict, \
+    scenario_channel_samples, summary_claims, summary_final_max, uuvtrack_module  # noqa: E402
 # The plant integrators of the nominal runs: "fast" (uuvsim's ERK setting, docs/performance.md)
 # unless --solver asks for the scenario files' CVODE section ("scenario") or for both, where a
 # point's figures are the worse of the two runs (the trigger's event sequence is chaotic: the
 # two integrators' last-bit differences move a scenario's total by a few per cent).
 SOLVERS = ("fast",)
-SIM = os.environ.get("UUVSIM", os.path.join(ROOT, "build", "release", "apps", "uuvsim"))
-SCENARIOS = ("scenario1", "scenario2")
+SCENARIOS = PAPER_SCENARIOS
+# The controller tuned (event-triggered) and its time-triggered reference with the same gains
+# (checked against uuvtrack.controller_kinds() when a point is run).
+TUNED, REFERENCE = "edlismc", "dlismc"
 # The speed loop's coupling readings (docs/equations.md D-6), in the order a search step
 # cycles through them.
 COUPLINGS = ("measured", "commanded", "none")
-# The claims (final_max) come from each scenario file's `claims:` block, which uuvsim copies
-# into summary.json (run_one returns them with the errors, in ERROR_FIGURES order).
+# The claims (final_max) come from each scenario file's `claims:` block, which the simulator
+# copies into summary.json (run_one returns them with the errors, in the order of the
+# library's error figures, uuvtrack.sim.error_figures()).
+# The trigger rules the robust search draws (uuvtrack.trigger_policies(), in that order), with
+# their weight in the draw and the draw of their parameter; a policy the library adds is drawn
+# once, with its defaults.
+POLICY_WEIGHTS = {"confirmed": 2}
+
+
+def _draw_dynamic(rng, pol):
+    pol["theta"] = math.exp(rng.uniform(math.log(0.5), math.log(8)))
+    pol["lambda"] = math.exp(rng.uniform(math.log(0.2), math.log(5)))
+
+
+def _draw_filtered(rng, pol):
+    pol["filter_time_constant"] = rng.choice([0.02, 0.04, 0.06, 0.1])
+
+
+def _draw_confirmed(rng, pol):
+    pol["confirm_samples"] = rng.choice([2, 2, 3])
+
+
+POLICY_DRAWS = {"dynamic": _draw_dynamic, "filtered": _draw_filtered, "confirmed": _draw_confirmed}
+
+
+def policy_choices():
+    """The policy kinds of a draw, each as often as its weight, in the library's order."""
+    return [k for k in uuvtrack_module().trigger_policies() for _ in range(POLICY_WEIGHTS.get(k, 1))]
+
+
+def samples(scn):
+    """The channel samples of a scenario (samples x channels: the updates of a time-triggered
+    controller, the denominator of every update fraction)."""
+    return scenario_channel_samples(scn)
+
+
+def of_samples():
+    """The channel samples of the paper scenarios as a table heading says it ("6000"; the
+    counts joined by "/" if they differed)."""
+    return "/".join(str(n) for n in sorted({samples(s) for s in SCENARIOS}))
+
+
+def nominal_fraction(per):
+    """The largest nominal update fraction of the scenarios' runs (run_one's dicts)."""
+    return max(per[s]["total"] / samples(s) for s in SCENARIOS)
 
 
 def point_from_dump(edlismc):
@@ -94,13 +139,13 @@ def point_from_dump(edlismc):
 
 @functools.lru_cache(maxsize=1)
 def _dumped_defaults():
-    out = subprocess.run([SIM, "dump", "--json", os.path.join(ROOT, "scenarios", "scenario1.yaml")],
-                         check=True, capture_output=True, text=True).stdout
-    return json.dumps(point_from_dump(json.loads(out)["controllers"]["edlismc"]))
+    section = scenario_dict(SCENARIOS[0])["controllers"][controller_kind(TUNED)]
+    return json.dumps(point_from_dump(section))
 
 
 def library_defaults():
-    """The library's default EDLISMC set, as `uuvsim dump` reports it (no copy kept here)."""
+    """The library's default EDLISMC set, as the first scenario's Scenario.to_dict() (the
+    dump of `uuvsim dump`) reports it (no copy kept here)."""
     return json.loads(_dumped_defaults())
 
 
@@ -109,9 +154,14 @@ def three(x):
     return list(x) if isinstance(x, list) else [x] * 3
 
 
+def sig6(x):
+    """x rounded to six significant digits (the precision of a point's scenario copy)."""
+    return float(f"{x:.6g}")
+
+
 def v6(t, r):
     """Six channels from a translational and a rotational value (either may be a list of 3)."""
-    return "[" + ", ".join(f"{x:.6g}" for x in three(t) + three(r)) + "]"
+    return [sig6(x) for x in three(t) + three(r)]
 
 
 def times(a, b):
@@ -121,86 +171,56 @@ def times(a, b):
     return a * b
 
 
-def policy_text(p):
-    """The trigger's `policy:` and `min_interval` entries of a point (absent: the defaults)."""
-    pol = p.get("policy") or {}
-    items = [f"{k}: {str(v).lower() if isinstance(v, bool) else (f'{v:.6g}' if isinstance(v, float) else v)}"
-             for k, v in sorted(pol.items())]
-    out = f", policy: {{{', '.join(items)}}}" if items else ""
-    if p.get("min_interval"):
-        out += f", min_interval: {p['min_interval']:.6g}"
-    return out
+def policy_section(p):
+    """The trigger's `policy` entries of a point (absent: the defaults), numbers of six
+    significant digits."""
+    return {k: (sig6(v) if isinstance(v, float) else v) for k, v in sorted((p.get("policy") or {}).items())}
 
 
-def controllers_block(p):
+def controller_sections(p):
     """The `controllers:` block of a point: EDLISMC with the point's gains and trigger, and
     DLISMC with the same gains (time-triggered), so that the Monte-Carlo objective compares
-    the trigger with the same controller sampled every period."""
-    xi = ", ".join(f"{x:.6g}" for x in p["xi"])
-    gains = [
-        f"    location: {{alpha1: {v6(p['a1l_t'], p['a1l_r'])}, "
-        f"alpha2: {v6(times(p['a1l_t'], p['Kl_t']), times(p['a1l_r'], p['Kl_r']))}, "
-        f"eps: {v6(p['el_t'], p['el_r'])}}}",
-        f"    speed: {{alpha1: {v6(p['a1s_t'], p['a1s_r'])}, "
-        f"alpha2: {v6(times(p['a1s_t'], p['Ks_t']), times(p['a1s_r'], p['Ks_r']))}, "
-        f"eps: {v6(p['es_t'], p['es_r'])}}}",
-    ]
+    the trigger with the same controller sampled every period. The other kinds are left out
+    (their defaults)."""
+    gains = {
+        "preset": "default",
+        "location": {"alpha1": v6(p["a1l_t"], p["a1l_r"]),
+                     "alpha2": v6(times(p["a1l_t"], p["Kl_t"]), times(p["a1l_r"], p["Kl_r"])),
+                     "eps": v6(p["el_t"], p["el_r"])},
+        "speed": {"alpha1": v6(p["a1s_t"], p["a1s_r"]),
+                  "alpha2": v6(times(p["a1s_t"], p["Ks_t"]), times(p["a1s_r"], p["Ks_r"])),
+                  "eps": v6(p["es_t"], p["es_r"])},
+    }
     for key in ("anti_windup", "coupling"):
         if p.get(key):
-            gains.append(f"    {key}: {p[key]}")
-    return "\n".join(["controllers:", "  edlismc:", "    preset: default"] + gains + [
-        f"    trigger: {{sigma: {v6(p['sigma'], p.get('sigma_r', p['sigma']))}, xi: [{xi}]{policy_text(p)}}}",
-        "  dlismc:", "    preset: default"] + gains)
+            gains[key] = p[key]
+    trigger = {"sigma": v6(p["sigma"], p.get("sigma_r", p["sigma"])), "xi": [sig6(x) for x in p["xi"]]}
+    if p.get("policy"):
+        trigger["policy"] = policy_section(p)
+    if p.get("min_interval"):
+        trigger["min_interval"] = sig6(p["min_interval"])
+    return {controller_kind(TUNED): dict(json.loads(json.dumps(gains)), trigger=trigger),
+            controller_kind(REFERENCE): gains}
 
 
 def scenario_with(scn, p):
-    """The scenario file's text with its controllers block replaced."""
-    lines = open(os.path.join(ROOT, "scenarios", scn + ".yaml")).read().split("\n")
-    out, skipping = [], False
-    for line in lines:
-        if line.startswith("controllers:"):
-            out.append(controllers_block(p))
-            skipping = True
-            continue
-        if skipping and (line.startswith(" ") or not line.strip()):
-            continue
-        skipping = False
-        if line.startswith("vehicle_file:"):
-            # The copy lives in a temporary folder: name the vehicle file by its absolute path.
-            rel = line.split(":", 1)[1].split("#")[0].strip()
-            line = "vehicle_file: " + os.path.normpath(os.path.join(ROOT, "scenarios", rel))
-        out.append(line)
-    return "\n".join(out) + "\n"
-
-
-@contextlib.contextmanager
-def scenario_copy(scn, p):
-    """A temporary folder holding scenario `scn` with point p's controllers: (folder, file)."""
-    d = tempfile.mkdtemp(prefix="uuvtune-")
-    try:
-        path = os.path.join(d, scn + ".yaml")
-        with open(path, "w") as f:
-            f.write(scenario_with(scn, p))
-        yield d, path
-    finally:
-        shutil.rmtree(d, ignore_errors=True)
+    """Scenario `scn` as a dict (Scenario.to_dict()) with point p's controllers block."""
+    d = scenario_dict(scn)
+    d["controllers"] = controller_sections(p)
+    return d
 
 
 def run_one(job):
+    """The nominal run of point p on scenario scn with an integrator of SOLVERS: the errors
+    and claims (the library's error figures' order), the triggers per channel and their total;
+    None when the run fails."""
     scn, p, solver = job
-    with scenario_copy(scn, p) as (d, path):
-        r = subprocess.run([SIM, "run", path, "--controller", "edlismc", "--out", d + "/o",
-                            "--solver", solver],
-                           capture_output=True, text=True)
-        summary = os.path.join(d, "o", scn, "edlismc", "summary.json")
-        if not os.path.exists(summary):
-            sys.stderr.write(r.stderr[-400:])
-            return None
-        s = read_json(summary)
-        if s.get("status") != "ok":
-            return None
-        return {"errors": summary_final_max(s), "claims": summary_claims(s), "triggers": s["triggers"],
-                "total": sum(s["triggers"].values())}
+    s = run_summary(scenario_with(scn, p), controller_kind(TUNED), fast_solver=solver == "fast")
+    if s is None:
+        return None
+    keys = error_keys()
+    return {"errors": summary_final_max(s, keys), "claims": summary_claims(s, keys),
+            "triggers": s["triggers"], "total": sum(s["triggers"].values())}
 
 
 def worse(a, b):
@@ -245,7 +265,7 @@ def describe(worst, total, per):
     parts = [f"worst error/claim {worst:.2f}, max triggers {total}"]
     for s, r in per.items():
         if r:
-            parts.append(f"  {s}: {r['total']} ({100 * r['total'] / 6000:.1f} %) "
+            parts.append(f"  {s}: {r['total']} ({100 * r['total'] / samples(s):.1f} %) "
                          f"errors {[round(e, 4) for e in r['errors']]} "
                          f"per channel {list(r['triggers'].values())}")
     return "\n".join(parts)
@@ -294,15 +314,10 @@ def perturb_point(rng, p, keys, width, max_changes, sigma_steps):
             q["coupling"] = COUPLINGS[(c + 1) % len(COUPLINGS)]
         elif k == "policy":
             pol = q.setdefault("policy", {})
-            kind = rng.choice(["static", "dynamic", "filtered", "confirmed", "confirmed"])
+            kind = rng.choice(policy_choices())
             pol["kind"] = kind
-            if kind == "dynamic":
-                pol["theta"] = math.exp(rng.uniform(math.log(0.5), math.log(8)))
-                pol["lambda"] = math.exp(rng.uniform(math.log(0.2), math.log(5)))
-            elif kind == "filtered":
-                pol["filter_time_constant"] = rng.choice([0.02, 0.04, 0.06, 0.1])
-            elif kind == "confirmed":
-                pol["confirm_samples"] = rng.choice([2, 2, 3])
+            if kind in POLICY_DRAWS:
+                POLICY_DRAWS[kind](rng, pol)
         else:
             q[k] = times(q[k], f)
     return q
@@ -351,37 +366,36 @@ def search(args):
 
 def run_mc(scn, p, runs, seed):
     """Monte-Carlo of EDLISMC and DLISMC (the point's gains) on one scenario, docs/results.md's
-    perturbation set (uuvsim montecarlo's defaults): success rates, EDLISMC's median
-    trigger total and its misses per claim (runs whose final_max exceeds the claim, or that
-    failed; ERROR_FIGURES order), or None when uuvsim fails."""
-    with scenario_copy(scn, p) as (d, path):
-        out = os.path.join(d, "mc.json")
-        r = subprocess.run([SIM, "montecarlo", path, "--runs", str(runs), "--seed", str(seed),
-                            "-c", "edlismc", "-c", "dlismc", "--out", out],
-                           capture_output=True, text=True)
-        if r.returncode != 0 or not os.path.exists(out):
-            sys.stderr.write(r.stderr[-400:])
-            return None
-        doc = read_json(out)
-        recs, claims = doc["records"], summary_claims(doc["config"])
-        res = {}
-        for kind in ("edlismc", "dlismc"):
-            mine = [x for x in recs if x["controller"] == kind]
-            res[kind] = sum(1 for x in mine if x["success"]) / len(mine)
-        res["median"] = statistics.median(x["triggers"] for x in recs if x["controller"] == "edlismc")
-        res["misses"] = claim_misses([x for x in recs if x["controller"] == "edlismc"], claims)
-        return res
+    perturbation set (uuvtrack.sim.montecarlo's defaults, those of `uuvsim montecarlo`):
+    success rates, EDLISMC's median trigger total and its misses per claim (runs whose
+    final_max exceeds the claim, or that failed; the library's error figures' order), or None
+    when the study fails."""
+    tuned, reference = controller_kind(TUNED), controller_kind(REFERENCE)
+    try:
+        doc = uuvtrack_module().sim.montecarlo(scenario_with(scn, p), runs=runs, seed=seed,
+                                               controllers=[tuned, reference], jobs=2)
+    except (ValueError, RuntimeError) as e:
+        sys.stderr.write(f"{e}\n")
+        return None
+    recs, claims = doc["records"], summary_claims(doc["config"], error_keys())
+    res = {}
+    for kind in (tuned, reference):
+        mine = [x for x in recs if x["controller"] == kind]
+        res[kind] = sum(1 for x in mine if x["success"]) / len(mine)
+    res["median"] = statistics.median(x["triggers"] for x in recs if x["controller"] == tuned)
+    res["misses"] = claim_misses([x for x in recs if x["controller"] == tuned], claims)
+    return res
 
 
 def claim_misses(records, claims):
-    """Per claim (ERROR_FIGURES order), how many of the Monte-Carlo records miss it: a failed
+    """Per claim (the library's error figures' order), how many of the Monte-Carlo records miss it: a failed
     run, or a final_max above the claim (NaN, written as null, misses too); None without
     claims. Exits when the count disagrees with uuvsim's own success flag (a run succeeds
     when it meets every claim), so that the script and the simulator read the claims alike."""
     if not claims:
         return None
     per_run = [(True,) * len(claims) if not x["ok"]
-               else claims_missed([x["final_max"][k] for k in ERROR_KEYS], claims) for x in records]
+               else claims_missed([x["final_max"][k] for k in error_keys()], claims) for x in records]
     missing = sum(1 for m in per_run if any(m))
     failed = sum(1 for x in records if not x["success"])
     if missing != failed:
@@ -392,18 +406,18 @@ def claim_misses(records, claims):
 
 def robust_cost(nominal, mc, args):
     """The objective of `robust`: the larger of the two scenarios' EDLISMC median updates
-    (fraction of 6000) under Monte-Carlo, plus penalties: EDLISMC's success more than
+    (fraction of the scenario's samples) under Monte-Carlo, plus penalties: EDLISMC's success more than
     --gap below DLISMC's, DLISMC's success below --floor, a median above --median-max, a
     nominal total above --nominal-max, a nominal claim missed at --margin."""
     worst, total, per = nominal
     if math.isinf(worst) or any(m is None for m in mc.values()):
         return math.inf
-    median = max(m["median"] for m in mc.values()) / 6000
+    median = max(m["median"] / samples(s) for s, m in mc.items())
     c = median + 10 * max(0.0, median - args.median_max)
     for m in mc.values():
-        c += 5 * max(0.0, m["dlismc"] - m["edlismc"] - args.gap)
-        c += 2 * max(0.0, args.floor - m["dlismc"])
-    c += args.nominal_weight * max(0.0, total / 6000 - args.nominal_max)
+        c += 5 * max(0.0, m[REFERENCE] - m[TUNED] - args.gap)
+        c += 2 * max(0.0, args.floor - m[REFERENCE])
+    c += args.nominal_weight * max(0.0, nominal_fraction(per) - args.nominal_max)
     if worst > args.margin:
         c += 1 + 5 * (worst - args.margin)
     return c
@@ -411,17 +425,18 @@ def robust_cost(nominal, mc, args):
 
 def describe_robust(cst, nominal, mc):
     worst, total, per = nominal
+    fraction = nominal_fraction(per) if all(per.get(s) for s in SCENARIOS) else math.nan
     parts = [f"cost {cst:.4f}: nominal worst error/claim {worst:.2f}, max triggers {total} "
-             f"({100 * total / 6000:.1f} %)"]
+             f"({100 * fraction:.1f} %)"]
     for s in SCENARIOS:
         m = mc.get(s)
         if m:
             parts.append(f"  {s}: nominal {per[s]['total'] if per.get(s) else '-'}; Monte-Carlo "
-                         f"EDLISMC {100 * m['edlismc']:.1f} % (median {m['median']:.0f}, "
-                         f"{100 * m['median'] / 6000:.1f} %), DLISMC {100 * m['dlismc']:.1f} %")
+                         f"EDLISMC {100 * m[TUNED]:.1f} % (median {m['median']:.0f}, "
+                         f"{100 * m['median'] / samples(s):.1f} %), DLISMC {100 * m[REFERENCE]:.1f} %")
             if m.get("misses"):
                 parts.append("    EDLISMC misses per claim: " + ", ".join(
-                    f"{name} {n}" for (_, name, _), n in zip(ERROR_FIGURES, m["misses"])))
+                    f"{name} {n}" for (_, name, _), n in zip(report_figures(), m["misses"])))
     return "\n".join(parts)
 
 
@@ -474,23 +489,23 @@ def tradeoff(args):
         points.append(q)
     with Pool(2) as pool:
         res = evaluate(pool, points)
-    rows = ["| xi scale | xi (u v w p q r) [N, N m] | scenario | EDLISMC triggers (of 6000) | " +
-            " | ".join(error_heading(f) for f in ERROR_FIGURES) + " | claims met |",
-            "|---|---|---|---|" + "---|" * len(ERROR_FIGURES) + "---|"]
+    figures = report_figures()
+    rows = [f"| xi scale | xi (u v w p q r) [N, N m] | scenario | EDLISMC triggers (of {of_samples()}) | " +
+            " | ".join(error_heading(f) for f in figures) + " | claims met |",
+            "|---|---|---|---|" + "---|" * len(figures) + "---|"]
     claims_of = {}
     for f, q, (_, _, per) in zip(scales, points, res):
         for s in SCENARIOS:
             r = per[s]
             xi = " ".join(f"{x:.3g}" for x in q["xi"])
             if r is None:
-                rows.append(f"| {f} | {xi} | {s} | failed | | | | | no |")
+                rows.append(f"| {f} | {xi} | {s} | failed |" + " |" * len(figures) + " no |")
                 continue
             ok = not any(claims_missed(r["errors"], r["claims"]))
             claims_of[s] = r["claims"]
-            e = r["errors"]
+            errors = " | ".join(f"{e:.4f}" for e in r["errors"])
             rows.append(f"| {f}{' (default)' if f == 1.0 else ''} | {xi} | {s} | {r['total']} "
-                        f"({100 * r['total'] / 6000:.1f} %) | {e[0]:.4f} | {e[1]:.4f} | "
-                        f"{e[2]:.4f} | {e[3]:.4f} | {'yes' if ok else 'no'} |")
+                        f"({100 * r['total'] / samples(s):.1f} %) | {errors} | {'yes' if ok else 'no'} |")
     claims = ("Claims (final_max): scenario 1 " + ", ".join(map(str, claims_of["scenario1"])) +
               "; scenario 2 " + ", ".join(map(str, claims_of["scenario2"])) +
               " (position m, angle rad, linear m/s, angular rad/s).")
@@ -579,7 +594,7 @@ def spread(args):
         channels = list(ok[0][2][s]["triggers"])
         per_channel = " ".join(f"{c} {statistics.mean(r[2][s]['triggers'][c] for r in ok):.0f}"
                                for c in channels)
-        print(f"  {s}: mean {mean:.0f} ({100 * mean / 6000:.1f} %), {dev}, range "
+        print(f"  {s}: mean {mean:.0f} ({100 * mean / samples(s):.1f} %), {dev}, range "
               f"{min(totals)}-{max(totals)}; per channel {per_channel}; totals {totals}")
 
 
@@ -587,7 +602,8 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     ap.add_argument("--solver", choices=["fast", "scenario", "both"], default="fast",
                     help="plant integrator of the nominal runs (uuvsim run --solver; both: the worse "
-                         "of the two; the Monte-Carlo runs always use uuvsim montecarlo's)")
+                         "of the two; the Monte-Carlo runs always use the scenario's, as uuvsim "
+                         "montecarlo)")
     sub = ap.add_subparsers(dest="cmd", required=True)
     a = sub.add_parser("show")
     a.add_argument("point", nargs="?")
@@ -631,8 +647,7 @@ def main():
     args = ap.parse_args()
     global SOLVERS
     SOLVERS = ("fast", "scenario") if args.solver == "both" else (args.solver,)
-    if not os.path.exists(SIM):
-        sys.exit(f"uuvsim not found at {SIM} (build the release preset or set UUVSIM)")
+    uuvtrack_module()  # or an exit naming how to find the module
     if args.cmd == "defaults":
         print(json.dumps(library_defaults(), indent=1))
     elif args.cmd == "show":

@@ -3,46 +3,45 @@
 
 The paper says all four methods converge to its error levels but gives no baseline gains.
 This search looks for gains that meet every nominal claim of both scenarios (final_max <=
-margin x claim), starting from the library's defaults as `uuvsim dump --json` reports them
-(no copy of them is kept here). A point is the controller's section of the scenario file,
+margin x claim), starting from the library's defaults as the scenario's Scenario.to_dict()
+(the dump of `uuvsim dump --json`) reports them (no copy of them is kept here). The runs are
+in-process, through the Python module uuvtrack (uuvtrack.sim.run and montecarlo). A point is the controller's section of the scenario file,
 with one value for the translational and one for the rotational channels of each gain.
 
-Usage:
+Usage (PYTHONPATH at the module of a build with UUVTRACK_BUILD_PYTHON=ON, the interpreter it
+was built for, as python/tests and ctest run it:
+`PYTHONPATH=build/default/python /usr/bin/python3 scripts/tune_baselines.py ...`):
     scripts/tune_baselines.py pid|dlpid [--seed S] [--random N] [--local M] [--margin 0.8]
                                         [--mc-runs K] [--start POINT.json] [--spread 0.7]
     scripts/tune_baselines.py show pid|dlpid POINT.json
 
 With --mc-runs K, a point that meets the nominal claims is then ranked by its Monte-Carlo
-success rate (K runs of `uuvsim montecarlo`, seed 1, the perturbations of docs/results.md,
+success rate (K runs of uuvtrack.sim.montecarlo, as `uuvsim montecarlo`, seed 1, the perturbations of docs/results.md,
 mean of both scenarios): gains that only fit the nominal run amplify measurement noise.
 
 Prints the best point found (JSON, the section's keys) and its errors against the claims.
-The uuvsim binary: $UUVSIM, else build/release/apps/uuvsim.
 """
 import argparse
 import json
 import math
 import os
 import random
-import shutil
-import subprocess
 import sys
-import tempfile
-from multiprocessing import Pool
+# Threads, not processes: uuvtrack.sim.run and montecarlo release the GIL while they simulate.
+from multiprocessing.pool import ThreadPool as Pool
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from uuvtrack_results import ERROR_KEYS  # noqa: E402
+from uuvtrack_results import PAPER_SCENARIOS, controller_kind, error_keys, run_summary, scenario_dict, \
+    summary_claims, summary_final_max, uuvtrack_module  # noqa: E402
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-SIM = os.environ.get("UUVSIM", os.path.join(ROOT, "build", "release", "apps", "uuvsim"))
-SCENARIOS = ("scenario1", "scenario2")
+SCENARIOS = PAPER_SCENARIOS
+# The gains searched per baseline kind: the keys of its controllers.<kind> section.
 GAINS = {"pid": ("kp", "ki", "kd"), "dlpid": ("kp_location", "ki_location", "kp_speed", "ki_speed")}
 
 
 def dumped(scenario):
-    out = subprocess.run([SIM, "dump", "--json", os.path.join(ROOT, "scenarios", scenario + ".yaml")],
-                         check=True, capture_output=True, text=True).stdout
-    return json.loads(out)
+    """The scenario as a dict, every value filled in (Scenario.to_dict())."""
+    return scenario_dict(scenario)
 
 
 def defaults(kind):
@@ -58,36 +57,29 @@ def section_of(point):
 MC_RUNS = 0  # set from --mc-runs
 
 
+def ratios_of(summary):
+    """final_max / claim per error figure of one summary (the library's figures' order)."""
+    keys = error_keys()
+    return [e / c for e, c in zip(summary_final_max(summary, keys), summary_claims(summary, keys))]
+
+
 def run_one(job):
     """(error/claim ratios of the nominal run, Monte-Carlo success rate or None)."""
     kind, scenario, point = job
-    d = tempfile.mkdtemp(prefix="uuvbase-")
-    try:
-        doc = dumped(scenario)
-        doc["controllers"][kind].update(section_of(point))
-        path = os.path.join(d, scenario + ".json")  # JSON is YAML: the reader takes it
-        with open(path, "w") as f:
-            json.dump(doc, f)
-        subprocess.run([SIM, "run", path, "--controller", kind, "--out", d + "/o"],
-                       capture_output=True, text=True)
-        summary = os.path.join(d, "o", doc["name"], kind, "summary.json")
-        if not os.path.exists(summary):
-            return None
-        s = json.load(open(summary))
-        if s.get("status") != "ok":
-            return None
-        ratios = [s["errors"][k]["final_max"] / s["claims"][k] for k in ERROR_KEYS]
-        success = None
-        if MC_RUNS > 0 and max(ratios) <= 1.0:
-            mc = os.path.join(d, "mc.json")
-            subprocess.run([SIM, "montecarlo", path, "--runs", str(MC_RUNS), "--seed", "1",
-                            "--controller", kind, "--jobs", "1", "--out", mc],
-                           capture_output=True, text=True)
-            if os.path.exists(mc):
-                success = json.load(open(mc))["summary"]["controllers"][kind]["success_rate"]
-        return ratios, success
-    finally:
-        shutil.rmtree(d, ignore_errors=True)
+    doc = dumped(scenario)
+    doc["controllers"][kind].update(section_of(point))
+    s = run_summary(doc, controller_kind(kind))
+    if s is None:
+        return None
+    ratios = ratios_of(s)
+    success = None
+    if MC_RUNS > 0 and max(ratios) <= 1.0:
+        try:
+            mc = uuvtrack_module().sim.montecarlo(doc, runs=MC_RUNS, seed=1, controllers=[kind], jobs=1)
+            success = mc["summary"]["controllers"][kind]["success_rate"]
+        except (ValueError, RuntimeError) as e:
+            sys.stderr.write(f"{e}\n")
+    return ratios, success
 
 
 def evaluate(pool, kind, points, margin=math.inf):
@@ -154,7 +146,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = ap.add_subparsers(dest="cmd", required=True)
     for kind in GAINS:
-        s = sub.add_parser(kind)
+        s = sub.add_parser(controller_kind(kind))
         s.set_defaults(kind=kind, func=search)
         s.add_argument("--seed", type=int, default=1)
         s.add_argument("--random", type=int, default=40)
@@ -170,8 +162,7 @@ def main():
     args = ap.parse_args()
     global MC_RUNS
     MC_RUNS = getattr(args, "mc_runs", 0)
-    if not os.path.exists(SIM):
-        sys.exit(f"uuvsim not found at {SIM} (build the release preset or set UUVSIM)")
+    uuvtrack_module()  # or an exit naming how to find the module
     return args.func(args)
 
 

@@ -1,23 +1,34 @@
 """What the report scripts (results.py, plot.py, results_table.py, montecarlo_table.py,
-trigger_pareto.py, tune.py) share: the controllers' order and labels, the error figures'
-names, reading uuvsim's summaries, writing a file whole and rewriting the generated block of
-a Markdown file.
+trigger_pareto.py, tune.py, tune_baselines.py) share: the controllers' order and labels, the
+error figures' names, reading uuvsim's summaries, writing a file whole and rewriting the
+generated block of a Markdown file; for the scripts that run the simulator in-process
+(tune.py, tune_baselines.py, trigger_pareto.py), the Python module `uuvtrack` and the
+library's names from it.
 
-Standard library only: plot.py may re-run itself with /usr/bin/python3 (Debian's matplotlib),
-the others run with whatever python3 is first on PATH.
+Standard library only at import: plot.py may re-run itself with /usr/bin/python3 (Debian's
+matplotlib), the others run with whatever python3 is first on PATH. uuvtrack_module() imports
+the module when a script needs it: PYTHONPATH at the build's python folder
+(`PYTHONPATH=build/default/python /usr/bin/python3 scripts/tune.py ...`, docs/python.md), as
+python/tests and ctest run it.
 """
+import functools
 import glob
 import json
 import os
 import platform
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 # The controllers in the order of the paper's tables, and their labels.
 CONTROLLERS = ("edlismc", "dlismc", "pid", "dlpid")
 LABEL = {"edlismc": "EDLISMC", "dlismc": "DLISMC", "pid": "PID", "dlpid": "DLPID"}
 
 # The error figures, in the order of every table: (summary.json key, name, unit). The keys are
-# those of summary.json `errors` and `claims`, and of the Monte-Carlo `final_max`; the C++ copy
-# of this table is kErrorFigureNames in src/error_figures.hpp.
+# those of summary.json `errors` and `claims`, and of the Monte-Carlo `final_max`. The one
+# source is kErrorFigureNames in src/error_figures.hpp (uuvtrack.sim.error_figures()): this
+# copy, with the longer names of the report tables, serves the scripts that run without the
+# module, and python/tests/test_scripts.py checks its keys and units against the module's.
 ERROR_FIGURES = (
     ("position_m", "position", "m"),
     ("angle_rad", "angle", "rad"),
@@ -57,15 +68,15 @@ def load_summaries(root):
     return runs
 
 
-def summary_final_max(summary):
-    """The four final_max figures of one summary.json, in ERROR_FIGURES order."""
-    return tuple(summary["errors"][k]["final_max"] for k in ERROR_KEYS)
+def summary_final_max(summary, keys=ERROR_KEYS):
+    """The final_max figures of one summary.json, in the order of keys (ERROR_FIGURES')."""
+    return tuple(summary["errors"][k]["final_max"] for k in keys)
 
 
-def summary_claims(summary):
-    """The scenario's claims copied into one summary.json, in ERROR_FIGURES order (None without)."""
+def summary_claims(summary, keys=ERROR_KEYS):
+    """The scenario's claims copied into one summary.json, in the order of keys (None without)."""
     c = summary.get("claims")
-    return None if c is None else tuple(c[k] for k in ERROR_KEYS)
+    return None if c is None else tuple(c[k] for k in keys)
 
 
 def claims_missed(final_max, claims):
@@ -118,3 +129,124 @@ def replace_block(path, name, body):
     if e < 0:
         raise MissingBlock(f"{path} has no {begin} ... {end} block")
     write_whole(path, doc[: b + len(begin)] + "\n" + body + doc[e:])
+
+
+# The in-process scripts: the module, the library's names and the paper scenarios.
+
+# The paper's two scenarios (files scenarios/NAME.yaml), on which the tuning scripts run.
+PAPER_SCENARIOS = ("scenario1", "scenario2")
+
+
+@functools.lru_cache(maxsize=1)
+def uuvtrack_module():
+    """The Python module uuvtrack (with uuvtrack.sim), or an exit naming how to find it."""
+    try:
+        import uuvtrack
+        import uuvtrack.sim  # noqa: F401
+    except ImportError as e:
+        script = os.path.basename(sys.argv[0]) if sys.argv and sys.argv[0] else "this script"
+        sys.exit(f"{script}: cannot import the Python module uuvtrack ({e}). Build it "
+                 "(cmake --preset default && cmake --build --preset default) and run "
+                 "PYTHONPATH=build/default/python /usr/bin/python3 scripts/" + script + " ...")
+    return uuvtrack
+
+
+def controller_kind(name):
+    """name when it is one of the library's controller kinds (uuvtrack.controller_kinds()),
+    else ValueError: a script's choice of controller, checked against the library."""
+    kinds = uuvtrack_module().controller_kinds()
+    if name not in kinds:
+        raise ValueError(f"'{name}' is not a controller kind of the library ({', '.join(kinds)})")
+    return name
+
+
+def error_keys():
+    """The error figures' keys, in the library's order (uuvtrack.sim.error_figures())."""
+    return tuple(f["key"] for f in uuvtrack_module().sim.error_figures())
+
+
+def report_figures():
+    """The library's error figures (keys and order of uuvtrack.sim.error_figures()) as
+    ERROR_FIGURES' (key, name, unit) with the report tables' names; KeyError for a figure the
+    report copy lacks."""
+    names = {key: (name, unit) for key, name, unit in ERROR_FIGURES}
+    return tuple((key, *names[key]) for key in error_keys())
+
+
+def scenario_file(name):
+    """scenarios/NAME.yaml of the repository."""
+    return os.path.join(ROOT, "scenarios", name + ".yaml")
+
+
+@functools.lru_cache(maxsize=None)
+def _scenario_text(name):
+    return json.dumps(uuvtrack_module().sim.load(scenario_file(name)).to_dict())
+
+
+def scenario_dict(name):
+    """A fresh copy of scenarios/NAME.yaml as a dict (Scenario.to_dict(): every value, the
+    library's defaults filled in), to be changed and run: uuvtrack.sim.run and montecarlo
+    take it as they take the file (read once, copied per call)."""
+    return json.loads(_scenario_text(name))
+
+
+@functools.lru_cache(maxsize=None)
+def scenario_channel_samples(name):
+    """The updates a time-triggered six-channel controller sends on scenarios/NAME.yaml: its
+    control samples (Scenario.samples, duration / period) times its channels, one per degree
+    of freedom (len(Scenario.eta0)); the denominator of an update fraction."""
+    sc = uuvtrack_module().sim.load(scenario_file(name))
+    return sc.samples * len(sc.eta0)
+
+
+def run_summary(scenario, controller, fast_solver=False):
+    """summary.json of one in-process run (uuvtrack.sim.run) as a dict, or None when the
+    scenario or parameters are refused or the run fails (the reason on stderr)."""
+    sim = uuvtrack_module().sim
+    try:
+        r = sim.run(scenario, controller, fast_solver=fast_solver)
+    except (ValueError, RuntimeError) as e:
+        sys.stderr.write(f"{e}\n")
+        return None
+    s = r.summary
+    if s.get("status") != "ok":
+        sys.stderr.write(f"run failed: {r.failure_message}\n")
+        return None
+    return s
+
+
+def montecarlo_keywords(options):
+    """`uuvsim montecarlo` command-line options (["--param-spread", "0.2", ...]) as the
+    keywords of uuvtrack.sim.montecarlo, through the module's option table
+    (uuvtrack.sim.montecarlo_options()). ValueError for an option it does not list."""
+    sim = uuvtrack_module().sim
+    table = {o["option"]: o for o in sim.montecarlo_options()}
+    defaults = sim.montecarlo_defaults()
+    out, i = {}, 0
+    while i < len(options):
+        arg = options[i]
+        name, _, value = arg.partition("=")
+        o = table.get(name)
+        if o is None:
+            raise ValueError(f"unknown Monte-Carlo option '{name}' (the options: {', '.join(table)})")
+        default = defaults[o["name"]]
+        if isinstance(default, bool):
+            out[o["name"]] = value.lower() not in ("0", "false", "off", "no") if value else True
+            i += 1
+            continue
+        count = len(default) if isinstance(default, list) and o["type"] != "controller names" else 1
+        if value:
+            values = value.split(",") if count > 1 else [value]
+            i += 1
+        else:
+            values = options[i + 1:i + 1 + count]
+            i += 1 + count
+        if len(values) != count:
+            raise ValueError(f"{name} takes {count} value(s)")
+        if o["type"] == "controller names":
+            out[o["name"]] = values[0].split(",")
+        elif isinstance(default, list):
+            out[o["name"]] = [float(v) for v in values]
+        else:
+            out[o["name"]] = type(default)(values[0])
+    return out

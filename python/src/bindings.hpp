@@ -17,6 +17,8 @@ void bindControl(py::module_& m);
 void bindModel(py::module_& m);
 /// uuvtrack.sim: Scenario, run, montecarlo, Plant (bind_sim.cpp).
 void bindSim(py::module_& sim);
+/// uuvtrack.trigger_policies, uuvtrack.sim.error_figures: the name tables (bind_names.cpp).
+void bindNames(py::module_& m, py::module_& sim_module);
 
 /// A controller kind by name; raises uuvtrack.ParameterError naming `key` otherwise.
 ControllerKind kindFromName(const std::string& name, const std::string& key = "kind");

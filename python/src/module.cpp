@@ -17,6 +17,7 @@ PYBIND11_MODULE(uuvtrack, m) {
   up::bindModel(m);
   py::module_ sim = m.def_submodule("sim", "The simulator: scenarios, runs, Monte-Carlo, plant.");
   up::bindSim(sim);
+  up::bindNames(m, sim);
   // `import uuvtrack.sim` and `from uuvtrack.sim import run` work too.
   py::module_::import("sys").attr("modules")["uuvtrack.sim"] = sim;
 }
