@@ -83,4 +83,28 @@ if(UUVTRACK_BUILD_TESTS)
       LABELS python
       ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:uuvtrack_python>;PYTHONDONTWRITEBYTECODE=1;UUVSIM=$<TARGET_FILE:uuvsim>;UUVTRACK_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
   endforeach()
+
+  # scripts/tune.py (docs/lab/tuning.md), in-process through this module like the tests above.
+  # spread: identical copies of the default point give identical nominal totals on both
+  # scenarios with each integrator (the simulator is deterministic, so a spread of moved
+  # copies measures the trigger's chaos, not run-to-run noise), and every copy runs.
+  set(_uuvtrack_script_env
+      "PYTHONPATH=$<TARGET_FILE_DIR:uuvtrack_python>;PYTHONDONTWRITEBYTECODE=1")
+  add_test(NAME tune_spread_deterministic
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/tune.py --solver both spread
+            --copies 3 --step 0 --check)
+  # tune.py runs two simulations at a time.
+  set_tests_properties(tune_spread_deterministic PROPERTIES LABELS "sim;python" TIMEOUT 120
+    PROCESSORS 2 ENVIRONMENT "${_uuvtrack_script_env}")
+  # robust on the default point without steps: the nominal runs and a small Monte-Carlo,
+  # whose misses per claim the script counts from the records and checks against the
+  # simulator's success flag (it exits non-zero when the two disagree). The pass expression
+  # makes ctest ignore the exit code, so the failure messages are named.
+  add_test(NAME tune_robust_claim_misses
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/tune.py robust
+            --iterations 0 --mc-runs 20 --mc-seed 1)
+  set_tests_properties(tune_robust_claim_misses PROPERTIES LABELS "sim;python" TIMEOUT 120
+    PROCESSORS 2 ENVIRONMENT "${_uuvtrack_script_env}"
+    PASS_REGULAR_EXPRESSION "EDLISMC misses per claim: position [0-9]+, angle [0-9]+"
+    FAIL_REGULAR_EXPRESSION "disagree with the simulator|Traceback|cannot import the Python module")
 endif()

@@ -390,7 +390,7 @@ def run_mc(scn, p, runs, seed):
 def claim_misses(records, claims):
     """Per claim (the library's error figures' order), how many of the Monte-Carlo records miss it: a failed
     run, or a final_max above the claim (NaN, written as null, misses too); None without
-    claims. Exits when the count disagrees with uuvsim's own success flag (a run succeeds
+    claims. Exits when the count disagrees with the simulator's own success flag (a run succeeds
     when it meets every claim), so that the script and the simulator read the claims alike."""
     if not claims:
         return None
@@ -399,7 +399,7 @@ def claim_misses(records, claims):
     missing = sum(1 for m in per_run if any(m))
     failed = sum(1 for x in records if not x["success"])
     if missing != failed:
-        sys.exit(f"tune.py: the per-claim misses disagree with uuvsim's success flag "
+        sys.exit(f"tune.py: the per-claim misses disagree with the simulator's success flag "
                  f"({missing} runs miss a claim, {failed} did not succeed)")
     return tuple(map(sum, zip(*per_run)))
 
