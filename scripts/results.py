@@ -3,7 +3,9 @@
 
     python3 scripts/results.py               nominal runs (about 1 s), figures, then docs/results.md
     python3 scripts/results.py --montecarlo  also the 1000-run Monte-Carlo of both paper scenarios
-    python3 scripts/results.py --pareto      also the trigger-policy sweep (trigger_pareto.py)
+    python3 scripts/results.py --pareto      also the trigger-policy sweep (trigger_pareto.py, through
+                                             the Python module of uuvsim's build: run with
+                                             /usr/bin/python3, the module's interpreter)
     python3 scripts/results.py --assemble    docs/results.md from the stored data alone
     python3 scripts/results.py --check       the ctest docs_results_fresh: nothing is written
 
@@ -159,7 +161,14 @@ def make_montecarlo(sim, jobs):
 
 
 def make_pareto(sim, runs):
+    """trigger_pareto.py --runs RUNS, which runs in-process through the Python module: the
+    module of the build that holds `sim` (<build>/python), when there is one, goes first on
+    PYTHONPATH; this interpreter runs it (the one the module was built for, /usr/bin/python3
+    by default)."""
     env = dict(os.environ, UUVSIM=sim)
+    module_dir = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(sim))), "python")
+    if os.path.isdir(module_dir):
+        env["PYTHONPATH"] = os.pathsep.join(p for p in (module_dir, os.environ.get("PYTHONPATH")) if p)
     p = subprocess.run([sys.executable, os.path.join(ROOT, "scripts", "trigger_pareto.py"), "--runs", str(runs)],
                        cwd=ROOT, env=env)
     if p.returncode != 0:

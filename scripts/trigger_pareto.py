@@ -48,8 +48,10 @@ def _policy(kind, limit=True, **extra):
     return dict({"kind": kind, "event_at_limit": limit}, **extra)
 
 
+# The label of the sweep's paper point (the static rule without limit events), drawn apart.
+PAPER_POINT = "static (paper)"
 SWEEP = (
-    [("static (paper)", _policy("static", False), 1.0)]
+    [(PAPER_POINT, _policy("static", False), 1.0)]
     + [("static", _policy("static"), s) for s in (0.5, 1.0, 1.5, 2.0)]
     + [("dynamic", _policy("dynamic", theta=t, **{"lambda": 0.5}), 1.0) for t in (0.5, 1.0, 2.0)]
     + [("filtered", _policy("filtered", filter_time_constant=tc), 1.0) for tc in (0.05, 0.1, 0.2)]
@@ -145,8 +147,10 @@ def plot(results, png, data):
             return
         raise
     fig, axes = plt.subplots(1, 2, figsize=(10, 4), sharey=True)
-    markers = {"static": "o-", "dynamic": "s-", "filtered": "^-", "confirmed": "D-",
-               "static (paper)": "kx"}
+    # One line style per kind of the data, in the sweep's order, the paper point last (crosses).
+    kinds = sorted(dict.fromkeys(p["kind"] for p in results["points"]), key=lambda k: k == PAPER_POINT)
+    styles = iter(("o-", "s-", "^-", "D-", "v-", "P-", "*-", "h-"))
+    markers = {k: "kx" if k == PAPER_POINT else next(styles) for k in kinds}
     for ax, s in zip(axes, SCENARIOS):
         for kind in markers:
             pts = sorted((p for p in results["points"] if p["kind"] == kind),

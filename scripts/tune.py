@@ -35,7 +35,8 @@ the interpreter it was built for, as python/tests and ctest run it):
                                                nominal totals of copies with one rate moved
                                                by (1 + j step): mean, sd, range per scenario
     scripts/tune.py --solver scenario ...      the scenario files' CVODE plant instead of the
-                                               fast ERK one (uuvsim run --solver fast);
+                                               fast ERK one (sim.run fast_solver=True,
+                                               as uuvsim run --solver fast);
                                                --solver both: the worse of the two
 
 The objective of `search`: minimise the larger of the two scenarios' EDLISMC trigger totals,

@@ -16,8 +16,8 @@ was built for, as python/tests and ctest run it:
     scripts/tune_baselines.py show pid|dlpid POINT.json
 
 With --mc-runs K, a point that meets the nominal claims is then ranked by its Monte-Carlo
-success rate (K runs of uuvtrack.sim.montecarlo, as `uuvsim montecarlo`, seed 1, the perturbations of docs/results.md,
-mean of both scenarios): gains that only fit the nominal run amplify measurement noise.
+success rate (K runs of uuvtrack.sim.montecarlo, as `uuvsim montecarlo`, seed 1, the
+perturbations of docs/results.md, mean of both scenarios): gains that only fit the nominal run amplify measurement noise.
 
 Prints the best point found (JSON, the section's keys) and its errors against the claims.
 """

@@ -40,6 +40,15 @@ def test_report_figure_table_is_the_library_one():
     assert [k for k, _, _ in ur.report_figures()] == [f["key"] for f in lib]
 
 
+def test_error_figures_are_the_summary_keys():
+    """error_figures() names the keys of a run's summary and of a Monte-Carlo record."""
+    keys = [f["key"] for f in uuvtrack.sim.error_figures()]
+    summary = uuvtrack.sim.run(ur.scenario_file("scenario1"), "pid", fast_solver=True).summary
+    assert list(summary["errors"]) == keys and list(summary["claims"]) == keys
+    doc = uuvtrack.sim.montecarlo(ur.scenario_file("scenario1"), runs=1, controllers="pid", duration=5.0)
+    assert list(doc["records"][0]["final_max"]) == keys
+
+
 def test_names_from_the_module():
     assert uuvtrack.trigger_policies() == ["static", "dynamic", "filtered", "confirmed"]
     assert set(ur.CONTROLLERS) == set(uuvtrack.controller_kinds())
