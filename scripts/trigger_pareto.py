@@ -185,6 +185,10 @@ def main():
         extra = montecarlo_keywords(args.extra)
     except ValueError as e:
         sys.exit(f"trigger_pareto.py: {e}")
+    fixed = {"runs", "seed", "controllers"} & set(extra)
+    if fixed:
+        sys.exit(f"trigger_pareto.py: {', '.join(sorted(fixed))}: set by the sweep (--runs; seed 1; "
+                 "EDLISMC and DLISMC), not an extra option")
     os.makedirs(os.path.dirname(os.path.abspath(args.data)), exist_ok=True)
     command = "python3 scripts/trigger_pareto.py --runs " + str(args.runs) + \
         ("" if not args.extra else " -- " + " ".join(args.extra))

@@ -146,7 +146,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = ap.add_subparsers(dest="cmd", required=True)
     for kind in GAINS:
-        s = sub.add_parser(controller_kind(kind))
+        s = sub.add_parser(kind)
         s.set_defaults(kind=kind, func=search)
         s.add_argument("--seed", type=int, default=1)
         s.add_argument("--random", type=int, default=40)
@@ -162,7 +162,7 @@ def main():
     args = ap.parse_args()
     global MC_RUNS
     MC_RUNS = getattr(args, "mc_runs", 0)
-    uuvtrack_module()  # or an exit naming how to find the module
+    controller_kind(args.kind)  # a kind of the library (or an exit naming how to find the module)
     return args.func(args)
 
 
