@@ -1,4 +1,4 @@
-// uuvtrack.Controller: the run-time choice of kind, KindController<double> (src/), with its
+// uuvtrack.Controller: the run-time choice of kind, sim::KindController<double> (src/), with its
 // parameters as a dict.
 #include <array>
 #include <string>
@@ -38,13 +38,13 @@ ControllerParams<double> controllerParamsFromDict(const py::handle& params,
   // A named starting point before the section's own keys, as in scenario files.
   if (const py::handle preset = reader.take("preset")) {
     const std::string name = py::isinstance<py::str>(preset) ? preset.cast<std::string>() : "";
-    const EnumName<ControllerPreset>* entry = nullptr;
-    std::string all;
-    for (const auto& e : kControllerPresetNames) {
-      if (name == e.name) entry = &e;
-      all += (all.empty() ? "" : ", ") + std::string(e.name);
+    const EnumName<ControllerPreset>* entry = findEnumByName(kControllerPresetNames, name.c_str());
+    if (entry == nullptr) {
+      std::string all;
+      for (const auto& e : kControllerPresetNames)
+        all += (all.empty() ? "" : ", ") + std::string(e.name);
+      reader.fail("preset", "'" + name + "' is not one of: " + all);
     }
-    if (entry == nullptr) reader.fail("preset", "'" + name + "' is not one of: " + all);
     if (!presetAppliesTo(entry->value, kind))
       reader.fail("preset",
                   std::string("preset '") + entry->name + "' exists only for edlismc and dlismc");
@@ -81,22 +81,21 @@ py::dict controllerParamsToDict(const ControllerParams<double>& p) {
 
 namespace {
 
-/// KindController<double> (the kind chosen at run time) and the parameters it was built
+/// sim::KindController<double> (the kind chosen at run time) and the parameters it was built
 /// from.
 class PyController {
  public:
-  explicit PyController(const ControllerParams<double>& p) : params_(p), ctrl_(p) {}
+  explicit PyController(const ControllerParams<double>& p) : ctrl_(p) {}
 
   Vec6 update(double t, const Vec6& eta, const Vec6& nu, const Reference<double>& ref) {
     return ctrl_.update(t, eta, nu, ref);
   }
   void reset() { ctrl_.reset(); }
-  const KindController<double>& get() const { return ctrl_; }
-  const ControllerParams<double>& params() const { return params_; }
+  const sim::KindController<double>& get() const { return ctrl_; }
+  const ControllerParams<double>& params() const { return ctrl_.params(); }
 
  private:
-  ControllerParams<double> params_;
-  KindController<double> ctrl_;
+  sim::KindController<double> ctrl_;
 };
 
 template <std::size_t N, class T>
@@ -106,7 +105,7 @@ py::list listOf(const std::array<T, N>& a) {
   return l;
 }
 
-py::dict statusDict(const KindController<double>& c) {
+py::dict statusDict(const sim::KindController<double>& c) {
   const ControllerStatus<double>& s = c.status();
   const EventTriggerStatus<double, 6>& tr = c.outputStatus();
   py::dict d;

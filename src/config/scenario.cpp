@@ -599,12 +599,12 @@ struct VehicleFile {
 
   template <class Self, class V>
   static void describe(Self& f, V& v) {
-    v.text("description", f.description, "free text (the vehicle and its sources)");
-    v.choice("vehicle_model", f.sc.vehicle_model, kVehicleModelNames,
+    v.text(UUVTRACK_NVP(f, description), "free text (the vehicle and its sources)");
+    v.choice(UUVTRACK_NVP(f.sc, vehicle_model), kVehicleModelNames,
              "the model of the plant and of the controllers");
     v.section("vehicle", f.sc.plant, "the paper model's parameters");
     v.section("general_vehicle", f.sc.general_plant, "the general model's parameters");
-    v.section("thrusters", f.sc.thrusters, "the thrusters and their allocation");
+    v.section(UUVTRACK_NVP(f.sc, thrusters), "the thrusters and their allocation");
   }
 };
 

@@ -69,17 +69,17 @@ struct SolverOptions {
 
   template <class Self, class V>
   static void describe(Self& s, V& v) {
-    v.choice("method", s.method, kSolverMethodNames, "integrator of the plant");
+    v.choice(UUVTRACK_NVP(s, method), kSolverMethodNames, "integrator of the plant");
     // Only erk has a table: CVODE scenarios dump as before.
     if (s.method == SolverMethod::kErk || V::kVisitsOptional)
-      v.choice("table", s.table, kErkTableNames, "Butcher table of method erk");
+      v.choice(UUVTRACK_NVP(s, table), kErkTableNames, "Butcher table of method erk");
     NumberSpec<double> rtol = positive("-", "relative tolerance", 1e-2);
     rtol.lo = 1e-14;
     rtol.lo_open = false;
-    v.number("rtol", s.rtol, rtol);
-    v.number("atol", s.atol,
+    v.number(UUVTRACK_NVP(s, rtol), rtol);
+    v.number(UUVTRACK_NVP(s, atol),
              positive("m, rad, m/s, rad/s", "absolute tolerance on every state", 1e-1));
-    v.integer("max_steps", s.max_steps,
+    v.integer(UUVTRACK_NVP(s, max_steps),
               positive("-", "integrator steps allowed per control period", 1e8));
   }
 };
@@ -116,9 +116,9 @@ struct Disturbance {
 
   template <class Self, class V>
   static void describe(Self& d, V& v) {
-    v.vector("amplitude", d.amplitude, magnitude("N, N m", "amplitude per body channel", 1e6));
-    v.vector("omega", d.omega, magnitude("rad/s", "angular frequency", 1e3));
-    v.vector("phase", d.phase, magnitude("rad", "phase", 1e3));
+    v.vector(UUVTRACK_NVP(d, amplitude), magnitude("N, N m", "amplitude per body channel", 1e6));
+    v.vector(UUVTRACK_NVP(d, omega), magnitude("rad/s", "angular frequency", 1e3));
+    v.vector(UUVTRACK_NVP(d, phase), magnitude("rad", "phase", 1e3));
   }
 };
 
@@ -142,16 +142,17 @@ struct SensorParams {
 
   template <class Self, class V>
   static void describe(Self& s, V& v) {
-    v.vector("noise_eta", s.noise_eta, nonNegative("m, rad", "Gaussian noise sigma on eta", 1e3));
-    v.vector("noise_nu", s.noise_nu, nonNegative("m/s, rad/s", "Gaussian noise sigma on nu", 1e2));
-    v.vector("bias_eta", s.bias_eta, magnitude("m, rad", "constant bias on eta", 1e3));
-    v.vector("bias_nu", s.bias_nu, magnitude("m/s, rad/s", "constant bias on nu", 1e2));
+    v.vector(UUVTRACK_NVP(s, noise_eta), nonNegative("m, rad", "Gaussian noise sigma on eta", 1e3));
+    v.vector(UUVTRACK_NVP(s, noise_nu),
+             nonNegative("m/s, rad/s", "Gaussian noise sigma on nu", 1e2));
+    v.vector(UUVTRACK_NVP(s, bias_eta), magnitude("m, rad", "constant bias on eta", 1e3));
+    v.vector(UUVTRACK_NVP(s, bias_nu), magnitude("m/s, rad/s", "constant bias on nu", 1e2));
     v.integer(
-        "delay", s.delay,
+        UUVTRACK_NVP(s, delay),
         nonNegative("samples", "the controller sees the state of this many samples ago", 1e5));
-    v.number("dropout", s.dropout,
+    v.number(UUVTRACK_NVP(s, dropout),
              halfOpen("-", "probability that a sample is lost (the last one is held)", 0.0, 1.0));
-    v.integer("seed", s.seed, nonNegative("-", "seed of the noise and the losses", 9e15));
+    v.integer(UUVTRACK_NVP(s, seed), nonNegative("-", "seed of the noise and the losses", 9e15));
   }
 };
 
@@ -186,7 +187,7 @@ inline constexpr EnumTable<VehicleModelKind, 2> kVehicleModelNames = {{
 }};
 
 /// The thrusters the simulator takes: 8 (the BlueROV2 Heavy's vectored frame) with a
-/// 14-point thrust curve. Other counts need another instantiation (simulation.cpp).
+/// 14-point thrust curve. Other counts need another instantiation (run/sim_controller.cpp).
 inline constexpr int kSimThrusters = 8;
 inline constexpr int kSimCurvePoints = 14;
 using SimThrusterSetup = ThrusterSetup<double, kSimThrusters, kSimCurvePoints>;
@@ -209,13 +210,13 @@ struct ControllerSection {
   template <class Self, class V>
   static void describe(Self& s, V& v) {
     auto& p = s.params;
-    v.number("cos_theta_min", p.cos_theta_min,
+    v.number(UUVTRACK_NVP(p, cos_theta_min),
              halfOpen("-", "gimbal-lock guard on |cos theta|", 0.0, 1.0, true));
     const ControllerSections used = sectionsUsedBy(p.kind);
-    if (used.ismc) v.inlined("ismc", p.ismc, "dual-loop ISMC, Sec. 3.2");
-    if (used.trigger) v.section("trigger", p.trigger, "event-trigger gate, eq. (39)-(41)");
-    if (used.pid) v.inlined("pid", p.pid, "PID gains");
-    if (used.dlpid) v.inlined("dlpid", p.dlpid, "dual-loop PID gains");
+    if (used.ismc) v.inlined(UUVTRACK_NVP(p, ismc), "dual-loop ISMC, Sec. 3.2");
+    if (used.trigger) v.section(UUVTRACK_NVP(p, trigger), "event-trigger gate, eq. (39)-(41)");
+    if (used.pid) v.inlined(UUVTRACK_NVP(p, pid), "PID gains");
+    if (used.dlpid) v.inlined(UUVTRACK_NVP(p, dlpid), "dual-loop PID gains");
   }
 };
 
@@ -245,8 +246,8 @@ struct InitialState {
 
   template <class Self, class V>
   static void describe(Self& s, V& v) {
-    v.vector("eta", s.eta, magnitude("m, rad", "eta(0)", 1e6).list());
-    v.vector("nu", s.nu, magnitude("m/s, rad/s", "nu(0)", 1e2));
+    v.vector(UUVTRACK_NVP(s, eta), magnitude("m, rad", "eta(0)", 1e6).list());
+    v.vector(UUVTRACK_NVP(s, nu), magnitude("m/s, rad/s", "nu(0)", 1e2));
   }
 };
 
@@ -259,7 +260,7 @@ struct Scenario {
   double duration = 100;        ///< [s]
   double control_period = 0.1;  ///< T [s]
   int samples = 1000;           ///< duration / T
-  double thrust_limit = 200;    ///< the one thrust limit, plant and controllers [N, N m]
+  double thrust_limit = 200;    ///< thrust limit of the plant and of every controller [N, N m]
   double cos_theta_min = 1e-3;  ///< plant gimbal-lock guard on |cos theta| [-]
   Vec6 eta0 = Vec6::Zero();     ///< [m, rad]
   Vec6 nu0 = Vec6::Zero();      ///< [m/s, rad/s]
@@ -294,28 +295,28 @@ struct Scenario {
     using Array =
         std::conditional_t<std::is_const_v<Self>, const std::array<ControllerParams<double>, 4>,
                            std::array<ControllerParams<double>, 4>>;
-    v.text("name", sc.name, "output folder name (letters, digits, '_', '-', '.')");
-    v.text("description", sc.description, "free text, copied to summary.json");
-    v.number("duration", sc.duration,
+    v.text(UUVTRACK_NVP(sc, name), "output folder name (letters, digits, '_', '-', '.')");
+    v.text(UUVTRACK_NVP(sc, description), "free text, copied to summary.json");
+    v.number(UUVTRACK_NVP(sc, duration),
              positive("s", "simulated time, a whole number of control periods", 1e6));
-    v.number("control_period", sc.control_period, ControllerParams<double>::periodSpec<double>());
-    v.number("thrust_limit", sc.thrust_limit, ControllerParams<double>::thrustLimitSpec<double>());
-    v.number("cos_theta_min", sc.cos_theta_min,
+    v.number(UUVTRACK_NVP(sc, control_period), ControllerParams<double>::periodSpec<double>());
+    v.number(UUVTRACK_NVP(sc, thrust_limit), ControllerParams<double>::thrustLimitSpec<double>());
+    v.number(UUVTRACK_NVP(sc, cos_theta_min),
              halfOpen("-", "plant gimbal-lock guard on |cos theta|", 0.0, 1.0, true));
     InitialState<Vec> initial{sc.eta0, sc.nu0};
     v.section("initial_state", initial, "initial state of the plant");
-    v.section("disturbance", sc.disturbance, "sinusoidal disturbance force, Sec. 5.1");
+    v.section(UUVTRACK_NVP(sc, disturbance), "sinusoidal disturbance force, Sec. 5.1");
     if (sc.current.type != CurrentKind::kNone || V::kVisitsOptional)
-      v.section("current", sc.current, "ocean current in NED (the controllers are not told)");
-    v.section("trajectory", sc.trajectory, "the reference eta_d(t)");
+      v.section(UUVTRACK_NVP(sc, current), "ocean current in NED (the controllers are not told)");
+    v.section(UUVTRACK_NVP(sc, trajectory), "the reference eta_d(t)");
     // Read first by the reader (its keys are the defaults of this file's); never dumped:
     // a dump holds the vehicle's values themselves.
     if (V::kVisitsOptional)
-      v.text("vehicle_file", sc.vehicle_file,
+      v.text(UUVTRACK_NVP(sc, vehicle_file),
              "a vehicle file (vehicles/*.yaml, path relative to this file) read before this "
              "file: it may hold vehicle_model, vehicle, general_vehicle and thrusters, and "
              "this file's keys override its values");
-    v.choice("vehicle_model", sc.vehicle_model, kVehicleModelNames,
+    v.choice(UUVTRACK_NVP(sc, vehicle_model), kVehicleModelNames,
              "the model of the plant and of the controllers");
     const bool paper = sc.vehicle_model == VehicleModelKind::kPaper;
     if (paper || V::kVisitsOptional)
@@ -324,24 +325,24 @@ struct Scenario {
       v.section("general_vehicle", sc.general_plant,
                 "the simulated vehicle, Fossen's general model (model general)");
     if (sc.has_thrusters || V::kVisitsOptional)
-      v.section("thrusters", sc.thrusters,
+      v.section(UUVTRACK_NVP(sc, thrusters),
                 "8 thrusters and their allocation (model general; replaces the per-channel "
                 "thrust limit at the plant)");
     if (paper)
-      v.section("controller_model", sc.controller_model,
+      v.section(UUVTRACK_NVP(sc, controller_model),
                 "the controllers' model of the vehicle (each value defaults to vehicle's)");
     else
       v.section("controller_model", sc.general_controller_model,
                 "the controllers' general model (each value defaults to general_vehicle's)");
     ControllerSet<Array> set{sc.controllers};
     v.section("controllers", set, "controller parameters per kind");
-    v.section("solver", sc.solver, "the plant's integrator");
+    v.section(UUVTRACK_NVP(sc, solver), "the plant's integrator");
     using ClaimsRef = std::conditional_t<std::is_const_v<Self>, const Claims, Claims>;
     ClaimsSection<ClaimsRef> claims{sc.claims};
     if (sc.has_claims || V::kVisitsOptional)
       v.section("claims", claims, "error bounds of the final window (success criterion)");
     if (sc.has_sensors || V::kVisitsOptional)
-      v.section("sensors", sc.sensors, "what the controller measures (none: the true state)");
+      v.section(UUVTRACK_NVP(sc, sensors), "what the controller measures (none: the true state)");
   }
 };
 

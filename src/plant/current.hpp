@@ -42,21 +42,23 @@ struct Current {
 
   template <class Self, class V>
   static void describe(Self& c, V& v) {
-    v.choice("type", c.type, kCurrentKindNames, "the current's model");
-    v.number("speed", c.speed,
+    v.choice(UUVTRACK_NVP(c, type), kCurrentKindNames, "the current's model");
+    v.number(UUVTRACK_NVP(c, speed),
              nonNegative("m/s", "horizontal speed V_c (gauss_markov: mean)", 10.0));
-    v.number("direction", c.direction,
+    v.number(UUVTRACK_NVP(c, direction),
              magnitude("rad", "direction the water flows towards, from north clockwise", 100.0));
-    v.number("vertical", c.vertical, magnitude("m/s", "vertical component, down positive", 10.0));
-    v.number("speed_time_constant", c.speed_time_constant,
+    v.number(UUVTRACK_NVP(c, vertical),
+             magnitude("m/s", "vertical component, down positive", 10.0));
+    v.number(UUVTRACK_NVP(c, speed_time_constant),
              positive("s", "gauss_markov: correlation time of the speed", 1e7));
-    v.number("speed_sigma", c.speed_sigma,
+    v.number(UUVTRACK_NVP(c, speed_sigma),
              nonNegative("m/s/sqrt(s)", "gauss_markov: intensity of the speed's noise", 10.0));
-    v.number("direction_time_constant", c.direction_time_constant,
+    v.number(UUVTRACK_NVP(c, direction_time_constant),
              positive("s", "gauss_markov: correlation time of the direction", 1e7));
-    v.number("direction_sigma", c.direction_sigma,
+    v.number(UUVTRACK_NVP(c, direction_sigma),
              nonNegative("rad/sqrt(s)", "gauss_markov: intensity of the direction's noise", 10.0));
-    v.integer("seed", c.seed, nonNegative("-", "gauss_markov: seed of the draws", 4294967295.0));
+    v.integer(UUVTRACK_NVP(c, seed),
+              nonNegative("-", "gauss_markov: seed of the draws", 4294967295.0));
   }
 };
 

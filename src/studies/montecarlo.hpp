@@ -27,13 +27,6 @@ struct EchoAs {
   int index = -1;
 };
 
-/// [lo, hi] (the library's nonNegative with another lower bound).
-inline NumberSpec<double> between(const char* unit, const char* doc, double lo, double hi) {
-  NumberSpec<double> s = nonNegative(unit, doc, hi);
-  s.lo = lo;
-  return s;
-}
-
 /// What is randomised and how much: the options of `uuvsim montecarlo` and the keyword
 /// arguments of `uuvtrack.sim.montecarlo`. describe() lists every member once, with its name,
 /// unit, range and meaning; from it come the command-line options (the name with '_' ->
@@ -63,51 +56,52 @@ struct MonteCarloConfig {
 
   template <class Self, class V>
   static void describe(Self& c, V& v) {
-    v.integer("seed", c.seed,
+    v.integer(UUVTRACK_NVP(c, seed),
               nonNegative("-", "run i draws from generators seeded by (seed, i) only",
                           18446744073709551615.0));
-    v.integer("runs", c.runs, between("-", "number of runs, indices 0 .. runs-1", 1, 1e8));
-    v.kinds("controllers", c.controllers, kControllerKindNames,
+    v.integer(UUVTRACK_NVP(c, runs),
+              between<double>("-", "number of runs, indices 0 .. runs-1", 1, 1e8));
+    v.kinds(UUVTRACK_NVP(c, controllers), kControllerKindNames,
             "the controllers, each run on every draw (common random numbers); all: the four");
-    v.number("duration", c.duration,
+    v.number(UUVTRACK_NVP(c, duration),
              nonNegative("s",
                          "simulated time of a run, a whole number of control periods; 0 "
                          "keeps the scenario's",
                          1e6),
              EchoAs{"duration_s"});
-    v.flag("fast_solver", c.fast_solver,
+    v.flag(UUVTRACK_NVP(c, fast_solver),
            "plant integrator sim::fastSolverOptions() (ERK, docs/performance.md); false: the "
            "scenario's solver: section",
            EchoAs{"solver"});
-    v.number("param_spread", c.param_spread,
+    v.number(UUVTRACK_NVP(c, param_spread),
              halfOpen("-",
                       "plant mass, inertias and dampings x U[1 - s, 1 + s], each independent; "
                       "the controllers keep the scenario's model",
                       0.0, 1.0));
-    v.number("disturbance_min", c.disturbance_min,
+    v.number(UUVTRACK_NVP(c, disturbance_min),
              positive("-", "disturbance amplitudes x one factor per run, log-uniform in [min, max]",
                       1e3),
              EchoAs{"disturbance_scale", 0});
-    v.number("disturbance_max", c.disturbance_max,
+    v.number(UUVTRACK_NVP(c, disturbance_max),
              positive("-", "upper end of the disturbance factor (>= disturbance_min)", 1e3),
              EchoAs{"disturbance_scale", 1});
-    v.pair("noise_eta", c.noise_eta,
+    v.pair(UUVTRACK_NVP(c, noise_eta),
            nonNegative("m, rad",
                        "Gaussian measurement noise sigma on eta, position and angle (replaces "
                        "the scenario's sensors.noise_eta)",
                        1e3),
            EchoAs{"noise_sigma_eta"});
-    v.pair("noise_nu", c.noise_nu,
+    v.pair(UUVTRACK_NVP(c, noise_nu),
            nonNegative("m/s, rad/s",
                        "Gaussian measurement noise sigma on nu, linear and angular (replaces "
                        "the scenario's sensors.noise_nu)",
                        1e2),
            EchoAs{"noise_sigma_nu"});
-    v.pair("offset_eta", c.offset_eta,
+    v.pair(UUVTRACK_NVP(c, offset_eta),
            nonNegative("m, rad", "initial offset eta(0) += U[-a, a], position and angle", 1e3));
-    v.pair("offset_nu", c.offset_nu,
+    v.pair(UUVTRACK_NVP(c, offset_nu),
            nonNegative("m/s, rad/s", "initial offset nu(0) += U[-a, a], linear and angular", 1e2));
-    v.number("thrust_limit_scale", c.thrust_limit_scale,
+    v.number(UUVTRACK_NVP(c, thrust_limit_scale),
              positive("-",
                       "the plant's thrust limit x this factor (weaker or stronger actuators); "
                       "the controllers keep the scenario's",

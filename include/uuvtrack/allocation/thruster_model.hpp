@@ -26,8 +26,9 @@ struct ThrustCurvePoint {
 
   template <class Self, class V>
   static void describe(Self& p, V& v) {
-    v.number("command", p.command, magnitude("-", "command, in the table's units", Scalar(1e6)));
-    v.number("thrust", p.thrust, magnitude("N", "steady thrust at that command", Scalar(1e7)));
+    v.number(UUVTRACK_NVP(p, command),
+             magnitude("-", "command, in the table's units", Scalar(1e6)));
+    v.number(UUVTRACK_NVP(p, thrust), magnitude("N", "steady thrust at that command", Scalar(1e7)));
   }
 };
 
@@ -49,13 +50,13 @@ struct ThrusterModelParams {
     const Scalar kForce(1e7);
     for (int i = 0; i < K; ++i)
       v.section(kIndexedNames[i], p.curve[static_cast<std::size_t>(i)], "thrust curve point");
-    v.number("neutral", p.neutral, magnitude("-", "command of zero thrust", Scalar(1e6)));
-    v.number("dead_band", p.dead_band,
+    v.number(UUVTRACK_NVP(p, neutral), magnitude("-", "command of zero thrust", Scalar(1e6)));
+    v.number(UUVTRACK_NVP(p, dead_band),
              nonNegative("-", "half width of the zero-thrust band around neutral", Scalar(1e6)));
-    v.number("forward_limit", p.forward_limit, positive("N", "largest forward thrust", kForce));
-    v.number("reverse_limit", p.reverse_limit,
+    v.number(UUVTRACK_NVP(p, forward_limit), positive("N", "largest forward thrust", kForce));
+    v.number(UUVTRACK_NVP(p, reverse_limit),
              positive("N", "largest reverse thrust (magnitude)", kForce));
-    v.number("time_constant", p.time_constant,
+    v.number(UUVTRACK_NVP(p, time_constant),
              nonNegative("s", "first-order spin-up time constant (0: none)", Scalar(1e3)));
   }
 };

@@ -52,14 +52,16 @@ struct ThrusterSetup {
 
   template <class Self, class V>
   static void describe(Self& s, V& v) {
-    v.section("geometry", s.geometry, "position and thrust direction of each thruster");
+    v.section(UUVTRACK_NVP(s, geometry), "position and thrust direction of each thruster");
     v.section("model", s.thruster, "the thruster model every thruster shares");
-    v.choice("allocation", s.allocation, kSaturationMethodNames,
+    v.choice(UUVTRACK_NVP(s, allocation), kSaturationMethodNames,
              "how the allocation meets the thrust limits (allocation/allocator.hpp)");
-    v.choice("trigger", s.trigger, kThrusterTriggerNames, "what the event trigger gates (edlismc)");
-    v.number("sigma", s.sigma,
+    v.choice(UUVTRACK_NVP(s, trigger), kThrusterTriggerNames,
+             "what the event trigger gates (edlismc)");
+    v.number(UUVTRACK_NVP(s, sigma),
              halfOpen("-", "per-thruster relative trigger threshold", Scalar(0), Scalar(1), true));
-    v.number("xi", s.xi, nonNegative("N", "per-thruster absolute trigger threshold", Scalar(1e6)));
+    v.number(UUVTRACK_NVP(s, xi),
+             nonNegative("N", "per-thruster absolute trigger threshold", Scalar(1e6)));
   }
 };
 

@@ -46,11 +46,12 @@ struct IsmcLoopParams {
   static void describe(Self& p, V& v) {
     NumberSpec<Scalar> slope =
         positive("-", "surface slope, eq. (9)-(14), (26)-(31)", kMaxGain<Scalar>);
-    v.vector("alpha1", p.alpha1, slope);
+    v.vector(UUVTRACK_NVP(p, alpha1), slope);
     v.vector(
-        "alpha2", p.alpha2,
+        UUVTRACK_NVP(p, alpha2),
         nonNegative("1/s", "integral weight of the surface, same equations", kMaxGain<Scalar>));
-    v.vector("eps", p.eps, nonNegative("1/s", "reaching rate, eq. (15)-(16)", kMaxGain<Scalar>));
+    v.vector(UUVTRACK_NVP(p, eps),
+             nonNegative("1/s", "reaching rate, eq. (15)-(16)", kMaxGain<Scalar>));
   }
 };
 
@@ -119,15 +120,15 @@ struct DualLoopIsmcParams {
 
   template <class Self, class V>
   static void describe(Self& p, V& v) {
-    v.section("location", p.location, "location loop (x y z phi theta psi), eq. (9)-(23)");
-    v.section("speed", p.speed, "speed loop (u v w p q r), eq. (26)-(38)");
-    v.flag("compensate_reaction_torque", p.compensate_reaction_torque,
+    v.section(UUVTRACK_NVP(p, location), "location loop (x y z phi theta psi), eq. (9)-(23)");
+    v.section(UUVTRACK_NVP(p, speed), "speed loop (u v w p q r), eq. (26)-(38)");
+    v.flag(UUVTRACK_NVP(p, compensate_reaction_torque),
            "divide the roll row by (1 + KQ/KT), docs/equations.md E-2.3 (eq. (36) does not)");
-    v.choice("nu_d_dot", p.nu_d_dot, kNuDotDesiredSourceNames,
+    v.choice(UUVTRACK_NVP(p, nu_d_dot), kNuDotDesiredSourceNames,
              "source of the virtual acceleration, eq. (33)-(38)");
-    v.choice("coupling", p.coupling, kCouplingAccelerationNames,
+    v.choice(UUVTRACK_NVP(p, coupling), kCouplingAccelerationNames,
              "accelerations in the m0 zG coupling terms, eq. (33)-(38)");
-    v.choice("anti_windup", p.anti_windup, kAntiWindupNames,
+    v.choice(UUVTRACK_NVP(p, anti_windup), kAntiWindupNames,
              "anti-windup of the integral surfaces (the paper has none)");
   }
 };
@@ -148,14 +149,15 @@ struct EventTriggerParams {
 
   template <class Self, class V>
   static void describe(Self& p, V& v) {
-    v.vector("sigma", p.sigma,
+    v.vector(UUVTRACK_NVP(p, sigma),
              halfOpen("-", "relative threshold, eq. (39)-(41), Table 2", Scalar(0), Scalar(1)));
-    v.vector("xi", p.xi,
+    v.vector(UUVTRACK_NVP(p, xi),
              nonNegative("N, N m", "absolute threshold, eq. (39)-(41), Table 2", kMaxGain<Scalar>));
-    v.number("min_interval", p.min_interval,
+    v.number(UUVTRACK_NVP(p, min_interval),
              nonNegative("s", "minimum time between two events of a channel (0: one period)",
                          Scalar(1e6)));
-    v.section("policy", p.policy, "the trigger rule and its parameters (docs/equations.md T-1)");
+    v.section(UUVTRACK_NVP(p, policy),
+              "the trigger rule and its parameters (docs/equations.md T-1)");
   }
 };
 
@@ -171,9 +173,12 @@ struct PidParams {
 
   template <class Self, class V>
   static void describe(Self& p, V& v) {
-    v.vector("kp", p.kp, nonNegative("N/m, N m/rad", "proportional gain", kMaxGain<Scalar>));
-    v.vector("ki", p.ki, nonNegative("N/(m s), N m/(rad s)", "integral gain", kMaxGain<Scalar>));
-    v.vector("kd", p.kd, nonNegative("N s/m, N m s/rad", "derivative gain", kMaxGain<Scalar>));
+    v.vector(UUVTRACK_NVP(p, kp),
+             nonNegative("N/m, N m/rad", "proportional gain", kMaxGain<Scalar>));
+    v.vector(UUVTRACK_NVP(p, ki),
+             nonNegative("N/(m s), N m/(rad s)", "integral gain", kMaxGain<Scalar>));
+    v.vector(UUVTRACK_NVP(p, kd),
+             nonNegative("N s/m, N m s/rad", "derivative gain", kMaxGain<Scalar>));
   }
 };
 
@@ -190,10 +195,10 @@ struct DualLoopPidParams {
   template <class Self, class V>
   static void describe(Self& p, V& v) {
     const Scalar k = kMaxGain<Scalar>;
-    v.vector("kp_location", p.kp_location, nonNegative("1/s", "location P gain", k));
-    v.vector("ki_location", p.ki_location, nonNegative("1/s^2", "location I gain", k));
-    v.vector("kp_speed", p.kp_speed, nonNegative("N s/m, N m s/rad", "speed P gain", k));
-    v.vector("ki_speed", p.ki_speed, nonNegative("N/m, N m/rad", "speed I gain", k));
+    v.vector(UUVTRACK_NVP(p, kp_location), nonNegative("1/s", "location P gain", k));
+    v.vector(UUVTRACK_NVP(p, ki_location), nonNegative("1/s^2", "location I gain", k));
+    v.vector(UUVTRACK_NVP(p, kp_speed), nonNegative("N s/m, N m s/rad", "speed P gain", k));
+    v.vector(UUVTRACK_NVP(p, ki_speed), nonNegative("N/m, N m/rad", "speed I gain", k));
   }
 };
 
@@ -235,16 +240,16 @@ struct ControllerParams {
   /// `kind` is the tag that chooses the law; it is copied, not described.
   template <class Self, class V>
   static void describe(Self& p, V& v) {
-    v.number("period", p.period, periodSpec<Scalar>());
-    v.number("tau_max", p.tau_max, thrustLimitSpec<Scalar>());
-    v.number("cos_theta_min", p.cos_theta_min,
+    v.number(UUVTRACK_NVP(p, period), periodSpec<Scalar>());
+    v.number(UUVTRACK_NVP(p, tau_max), thrustLimitSpec<Scalar>());
+    v.number(UUVTRACK_NVP(p, cos_theta_min),
              halfOpen("-", "gimbal-lock guard on |cos theta| (J^-1 is held below it)", Scalar(0),
                       Scalar(1), true));
-    v.section("model", p.model, "the controller's model of the vehicle, eq. (6), Table 1");
-    v.section("ismc", p.ismc, "dual-loop ISMC, Sec. 3.2 (edlismc, dlismc)");
-    v.section("trigger", p.trigger, "event-trigger gate, eq. (39)-(41) (edlismc)");
-    v.section("pid", p.pid, "single-loop PID baseline, Sec. 5.1 (pid)");
-    v.section("dlpid", p.dlpid, "dual-loop PID baseline, Sec. 5.1 (dlpid)");
+    v.section(UUVTRACK_NVP(p, model), "the controller's model of the vehicle, eq. (6), Table 1");
+    v.section(UUVTRACK_NVP(p, ismc), "dual-loop ISMC, Sec. 3.2 (edlismc, dlismc)");
+    v.section(UUVTRACK_NVP(p, trigger), "event-trigger gate, eq. (39)-(41) (edlismc)");
+    v.section(UUVTRACK_NVP(p, pid), "single-loop PID baseline, Sec. 5.1 (pid)");
+    v.section(UUVTRACK_NVP(p, dlpid), "dual-loop PID baseline, Sec. 5.1 (dlpid)");
   }
 
   /// The control period's range: (0, 10] s.

@@ -81,20 +81,9 @@ inline ControllerParams<Scalar> controllerPreset(ControllerPreset preset, Contro
 /// Parses a name of kControllerKindNames ("edlismc", "dlismc", "pid", "dlpid": exact,
 /// lower case). Returns false (kind unchanged) for anything else.
 inline bool controllerKindFromName(const char* name, ControllerKind& kind) {
-  if (name == nullptr) return false;
-  for (const auto& entry : kControllerKindNames) {
-    const char* a = entry.name;
-    const char* b = name;
-    while (*a != '\0' && *a == *b) {
-      ++a;
-      ++b;
-    }
-    if (*a == *b) {
-      kind = entry.value;
-      return true;
-    }
-  }
-  return false;
+  const auto* entry = findEnumByName(kControllerKindNames, name);
+  if (entry != nullptr) kind = entry->value;
+  return entry != nullptr;
 }
 
 /// The name of a kind in kControllerKindNames ("unknown" for an out-of-range value).

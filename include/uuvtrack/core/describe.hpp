@@ -37,6 +37,11 @@
 
 namespace uuvtrack {
 
+/// A member's name and the member, for describe(): `v.number(UUVTRACK_NVP(p, period), spec)`
+/// passes "period" and p.period, so the name is written once (Drake's DRAKE_NVP). Members whose
+/// key differs from their name (a file's spelling, a list view) pass both by hand.
+#define UUVTRACK_NVP(self, member) #member, self.member
+
 /// The meaning (or unit) of a parameter, as its description states it. Only the simulator's
 /// dump and documentation read it: firmware images define UUVTRACK_STRIP_PARAM_DOCS, and the
 /// text is then not compiled in (validate() needs names and ranges, not sentences).
@@ -88,26 +93,53 @@ struct NumberSpec {
   }
 };
 
-/// Range helpers for describe(): `positive(unit, doc, max)` is (0, max], and so on.
+/// Range builders for describe(): every range is made by one of these, by name, never by a
+/// row of positional flags. `positive(unit, doc, max)` is (0, max], and so on.
+namespace detail {
+/// A range [lo, hi] with the unit and meaning; the builders below open its ends.
+template <class Scalar>
+constexpr NumberSpec<Scalar> closedRange(const char* unit, const char* doc, Scalar lo, Scalar hi) {
+  NumberSpec<Scalar> s{};
+  s.unit = paramDoc(unit);
+  s.doc = paramDoc(doc);
+  s.lo = lo;
+  s.hi = hi;
+  s.has_lo = true;
+  s.has_hi = true;
+  return s;
+}
+}  // namespace detail
+
+/// [lo, hi].
+template <class Scalar>
+constexpr NumberSpec<Scalar> between(const char* unit, const char* doc, Scalar lo, Scalar hi) {
+  return detail::closedRange(unit, doc, lo, hi);
+}
+/// (0, max].
 template <class Scalar>
 constexpr NumberSpec<Scalar> positive(const char* unit, const char* doc, Scalar max) {
-  return {paramDoc(unit), paramDoc(doc), Scalar(0), max, true, true, true, false, true};
+  NumberSpec<Scalar> s = detail::closedRange(unit, doc, Scalar(0), max);
+  s.lo_open = true;
+  return s;
 }
 /// [0, max].
 template <class Scalar>
 constexpr NumberSpec<Scalar> nonNegative(const char* unit, const char* doc, Scalar max) {
-  return {paramDoc(unit), paramDoc(doc), Scalar(0), max, true, false, true, false, true};
+  return detail::closedRange(unit, doc, Scalar(0), max);
 }
 /// [-max_abs, max_abs].
 template <class Scalar>
 constexpr NumberSpec<Scalar> magnitude(const char* unit, const char* doc, Scalar max_abs) {
-  return {paramDoc(unit), paramDoc(doc), -max_abs, max_abs, true, false, true, false, true};
+  return detail::closedRange(unit, doc, -max_abs, max_abs);
 }
 /// [lo, hi) or, with lo_open, (lo, hi).
 template <class Scalar>
 constexpr NumberSpec<Scalar> halfOpen(const char* unit, const char* doc, Scalar lo, Scalar hi,
                                       bool lo_open = false) {
-  return {paramDoc(unit), paramDoc(doc), lo, hi, true, lo_open, true, true, true};
+  NumberSpec<Scalar> s = detail::closedRange(unit, doc, lo, hi);
+  s.lo_open = lo_open;
+  s.hi_open = true;
+  return s;
 }
 
 /// One named value of an enum, with its meaning.
@@ -126,6 +158,22 @@ template <class Enum, std::size_t N>
 constexpr const EnumName<Enum>* findEnum(const EnumTable<Enum, N>& table, Enum value) {
   for (const auto& entry : table)
     if (entry.value == value) return &entry;
+  return nullptr;
+}
+
+/// The entry whose name is `name` (exact spelling) in `table`, nullptr when there is none.
+template <class Enum, std::size_t N>
+constexpr const EnumName<Enum>* findEnumByName(const EnumTable<Enum, N>& table, const char* name) {
+  if (name == nullptr) return nullptr;
+  for (const auto& entry : table) {
+    const char* a = entry.name;
+    const char* b = name;
+    while (*a != '\0' && *a == *b) {
+      ++a;
+      ++b;
+    }
+    if (*a == *b) return &entry;
+  }
   return nullptr;
 }
 

@@ -3,7 +3,7 @@
 /// Parameters of the general 6-DoF model (Fossen 2011, ch. 3, 4, 6, 7): rigid body with the
 /// centre of gravity r_g, a symmetric 6x6 added mass, linear (diagonal or full) and diagonal
 /// quadratic damping, and restoring forces from W, B, r_g, r_b. See GeneralModel and
-/// docs/equations.md, part 4.
+/// docs/equations.md, G-1 to G-6.
 #include "uuvtrack/core/describe.hpp"
 #include "uuvtrack/core/linalg.hpp"
 #include "uuvtrack/core/validation.hpp"
@@ -41,12 +41,12 @@ struct Matrix6Rows {
   template <class Self, class V>
   static void describe(Self& p, V& v) {
     const auto spec = magnitude("-", "row of the matrix (units of the matrix)", Scalar(1e7)).list();
-    v.vector("row1", p.row1, spec);
-    v.vector("row2", p.row2, spec);
-    v.vector("row3", p.row3, spec);
-    v.vector("row4", p.row4, spec);
-    v.vector("row5", p.row5, spec);
-    v.vector("row6", p.row6, spec);
+    v.vector(UUVTRACK_NVP(p, row1), spec);
+    v.vector(UUVTRACK_NVP(p, row2), spec);
+    v.vector(UUVTRACK_NVP(p, row3), spec);
+    v.vector(UUVTRACK_NVP(p, row4), spec);
+    v.vector(UUVTRACK_NVP(p, row5), spec);
+    v.vector(UUVTRACK_NVP(p, row6), spec);
   }
 };
 
@@ -109,30 +109,33 @@ struct GeneralVehicleParams {
   template <class Self, class V>
   static void describe(Self& p, V& v) {
     const Scalar kMass(1e6), kLen(100), kDamping(1e7);
-    v.number("m", p.m, positive("kg", "rigid-body mass", kMass));
-    v.number("W", p.W,
+    v.number(UUVTRACK_NVP(p, m), positive("kg", "rigid-body mass", kMass));
+    v.number(UUVTRACK_NVP(p, W),
              nonNegative("N", "weight (m g, unless the source says otherwise)", Scalar(1e8)));
-    v.number("B", p.B, nonNegative("N", "buoyancy force rho g V", Scalar(1e8)));
-    v.number("xg", p.xg, magnitude("m", "centre of gravity x (forward)", kLen));
-    v.number("yg", p.yg, magnitude("m", "centre of gravity y (starboard)", kLen));
-    v.number("zg", p.zg, magnitude("m", "centre of gravity z (down)", kLen));
-    v.number("xb", p.xb, magnitude("m", "centre of buoyancy x (forward)", kLen));
-    v.number("yb", p.yb, magnitude("m", "centre of buoyancy y (starboard)", kLen));
-    v.number("zb", p.zb, magnitude("m", "centre of buoyancy z (down)", kLen));
-    v.number("Ix", p.Ix, positive("kg m^2", "inertia about the CO, x", kMass));
-    v.number("Iy", p.Iy, positive("kg m^2", "inertia about the CO, y", kMass));
-    v.number("Iz", p.Iz, positive("kg m^2", "inertia about the CO, z", kMass));
-    v.number("Ixy", p.Ixy, magnitude("kg m^2", "product of inertia (I_b(0,1) = -Ixy)", kMass));
-    v.number("Ixz", p.Ixz, magnitude("kg m^2", "product of inertia (I_b(0,2) = -Ixz)", kMass));
-    v.number("Iyz", p.Iyz, magnitude("kg m^2", "product of inertia (I_b(1,2) = -Iyz)", kMass));
-    v.section("added_mass", p.added_mass, "added mass M_A, symmetric 6x6, Fossen 2011 sec. 6.3.1");
-    v.vector("linear_damping", p.linear_damping,
+    v.number(UUVTRACK_NVP(p, B), nonNegative("N", "buoyancy force rho g V", Scalar(1e8)));
+    v.number(UUVTRACK_NVP(p, xg), magnitude("m", "centre of gravity x (forward)", kLen));
+    v.number(UUVTRACK_NVP(p, yg), magnitude("m", "centre of gravity y (starboard)", kLen));
+    v.number(UUVTRACK_NVP(p, zg), magnitude("m", "centre of gravity z (down)", kLen));
+    v.number(UUVTRACK_NVP(p, xb), magnitude("m", "centre of buoyancy x (forward)", kLen));
+    v.number(UUVTRACK_NVP(p, yb), magnitude("m", "centre of buoyancy y (starboard)", kLen));
+    v.number(UUVTRACK_NVP(p, zb), magnitude("m", "centre of buoyancy z (down)", kLen));
+    v.number(UUVTRACK_NVP(p, Ix), positive("kg m^2", "inertia about the CO, x", kMass));
+    v.number(UUVTRACK_NVP(p, Iy), positive("kg m^2", "inertia about the CO, y", kMass));
+    v.number(UUVTRACK_NVP(p, Iz), positive("kg m^2", "inertia about the CO, z", kMass));
+    v.number(UUVTRACK_NVP(p, Ixy),
+             magnitude("kg m^2", "product of inertia (I_b(0,1) = -Ixy)", kMass));
+    v.number(UUVTRACK_NVP(p, Ixz),
+             magnitude("kg m^2", "product of inertia (I_b(0,2) = -Ixz)", kMass));
+    v.number(UUVTRACK_NVP(p, Iyz),
+             magnitude("kg m^2", "product of inertia (I_b(1,2) = -Iyz)", kMass));
+    v.section(UUVTRACK_NVP(p, added_mass), "added mass M_A, symmetric 6x6, Fossen 2011 sec. 6.3.1");
+    v.vector(UUVTRACK_NVP(p, linear_damping),
              nonNegative("N s/m, N m s", "linear damping diagonal", kDamping));
-    v.section("linear_damping_coupling", p.linear_damping_coupling,
+    v.section(UUVTRACK_NVP(p, linear_damping_coupling),
               "linear damping added to the diagonal (full D_lin)");
-    v.vector("quadratic_damping", p.quadratic_damping,
+    v.vector(UUVTRACK_NVP(p, quadratic_damping),
              nonNegative("N s^2/m^2, N m s^2", "quadratic damping diagonal", kDamping));
-    v.choice("coriolis_form", p.coriolis_form, kCoriolisFormNames,
+    v.choice(UUVTRACK_NVP(p, coriolis_form), kCoriolisFormNames,
              "parametrisation of C(nu), Fossen 2011 sec. 3.3.1 and 6.3.1");
   }
 };

@@ -75,29 +75,38 @@ struct VehicleParams {
   template <class Self, class V>
   static void describe(Self& p, V& v) {
     const Scalar kMass(1e6), kDamping(1e7);
-    v.number("m0", p.m0, positive("kg", "mass including added mass, Table 1", kMass));
-    v.number("zG", p.zG,
+    v.number(UUVTRACK_NVP(p, m0), positive("kg", "mass including added mass, Table 1", kMass));
+    v.number(UUVTRACK_NVP(p, zG),
              magnitude("m", "centre of gravity below the CO (z down), Table 1", Scalar(100)));
-    v.number("g", p.g, positive("m/s^2", "gravitational acceleration, Table 1", Scalar(100)));
-    v.number("Ixx", p.Ixx, positive("kg m^2", "roll inertia, Table 1", kMass));
-    v.number("Iyy", p.Iyy, positive("kg m^2", "pitch inertia, Table 1", kMass));
-    v.number("Izz", p.Izz, positive("kg m^2", "yaw inertia, Table 1", kMass));
-    v.number("Ip", p.Ip, nonNegative("kg m^2", "gyroscopic coefficient I_p, eq. (6)", kMass));
-    v.number("Iq", p.Iq, nonNegative("kg m^2", "gyroscopic coefficient I_q, eq. (6)", kMass));
-    v.number("Ir", p.Ir, nonNegative("kg m^2", "gyroscopic coefficient I_r, eq. (6)", kMass));
-    v.number("KQ", p.KQ, nonNegative("-", "propeller torque coefficient, eq. (1)", Scalar(1e3)));
-    v.number("KT", p.KT, positive("-", "propeller thrust coefficient, eq. (1)", Scalar(1e3)));
-    v.number("dt1", p.dt1,
+    v.number(UUVTRACK_NVP(p, g),
+             positive("m/s^2", "gravitational acceleration, Table 1", Scalar(100)));
+    v.number(UUVTRACK_NVP(p, Ixx), positive("kg m^2", "roll inertia, Table 1", kMass));
+    v.number(UUVTRACK_NVP(p, Iyy), positive("kg m^2", "pitch inertia, Table 1", kMass));
+    v.number(UUVTRACK_NVP(p, Izz), positive("kg m^2", "yaw inertia, Table 1", kMass));
+    v.number(UUVTRACK_NVP(p, Ip),
+             nonNegative("kg m^2", "gyroscopic coefficient I_p, eq. (6)", kMass));
+    v.number(UUVTRACK_NVP(p, Iq),
+             nonNegative("kg m^2", "gyroscopic coefficient I_q, eq. (6)", kMass));
+    v.number(UUVTRACK_NVP(p, Ir),
+             nonNegative("kg m^2", "gyroscopic coefficient I_r, eq. (6)", kMass));
+    v.number(UUVTRACK_NVP(p, KQ),
+             nonNegative("-", "propeller torque coefficient, eq. (1)", Scalar(1e3)));
+    v.number(UUVTRACK_NVP(p, KT),
+             positive("-", "propeller thrust coefficient, eq. (1)", Scalar(1e3)));
+    v.number(UUVTRACK_NVP(p, dt1),
              nonNegative("N s^2/m^2", "quadratic translational damping, Table 1", kDamping));
-    v.number("dt2", p.dt2, nonNegative("N s/m", "linear translational damping, Table 1", kDamping));
-    v.number("d1", p.d1, nonNegative("N m s^2", "quadratic rotational damping, Table 1", kDamping));
-    v.number("d2", p.d2, nonNegative("N m s", "linear rotational damping, Table 1", kDamping));
-    v.number("coriolis_factor", p.coriolis_factor,
+    v.number(UUVTRACK_NVP(p, dt2),
+             nonNegative("N s/m", "linear translational damping, Table 1", kDamping));
+    v.number(UUVTRACK_NVP(p, d1),
+             nonNegative("N m s^2", "quadratic rotational damping, Table 1", kDamping));
+    v.number(UUVTRACK_NVP(p, d2),
+             nonNegative("N m s", "linear rotational damping, Table 1", kDamping));
+    v.number(UUVTRACK_NVP(p, coriolis_factor),
              nonNegative("-", "factor on the Coriolis velocity products, eq. (6) (2 printed)",
                          Scalar(10)));
-    v.choice("reaction_torque", p.reaction_torque, kReactionTorqueNames,
+    v.choice(UUVTRACK_NVP(p, reaction_torque), kReactionTorqueNames,
              "how the propeller reaction torque enters roll, eq. (1)-(2), (6)");
-    v.choice("sway_roll_coupling", p.sway_roll_coupling, kSwayRollCouplingNames,
+    v.choice(UUVTRACK_NVP(p, sway_roll_coupling), kSwayRollCouplingNames,
              "sign of the m0 zG sway-roll coupling, eq. (6), (47)");
   }
 };

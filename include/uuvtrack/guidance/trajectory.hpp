@@ -31,7 +31,7 @@ struct SetpointParams {
 
   template <class Self, class V>
   static void describe(Self& p, V& v) {
-    v.vector("pose", p.pose,
+    v.vector(UUVTRACK_NVP(p, pose),
              magnitude("m, rad", "eta_d: x y z phi theta psi", TrajectoryRange<Scalar>::kPosition)
                  .list()
                  .require());
@@ -55,8 +55,9 @@ struct StraightLineParams {
   template <class Self, class V>
   static void describe(Self& p, V& v) {
     using R = TrajectoryRange<Scalar>;
-    v.vector("start", p.start, magnitude("m, rad", "eta_d(0)", R::kPosition).list().require());
-    v.vector("rate", p.rate,
+    v.vector(UUVTRACK_NVP(p, start),
+             magnitude("m, rad", "eta_d(0)", R::kPosition).list().require());
+    v.vector(UUVTRACK_NVP(p, rate),
              magnitude("m/s, rad/s", "eta_d_dot (constant)", R::kRate).list().require());
   }
 
@@ -92,17 +93,17 @@ struct HelixParams {
   template <class Self, class V>
   static void describe(Self& p, V& v) {
     using R = TrajectoryRange<Scalar>;
-    v.number("radius", p.radius, nonNegative("m", "helix radius R, Sec. 5.2.1", R::kPosition));
-    v.number("omega", p.omega, magnitude("rad/s", "angular rate around the axis", R::kRate));
-    v.number("phase", p.phase, magnitude("rad", "phase at t = 0", R::kAngle));
-    v.number("x_c", p.x_c, magnitude("m", "axis position north", R::kPosition));
-    v.number("y_c", p.y_c, magnitude("m", "axis position east", R::kPosition));
-    v.number("z0", p.z0, magnitude("m", "depth at t = 0", R::kPosition));
-    v.number("climb_rate", p.climb_rate, magnitude("m/s", "dz_d/dt (positive: deeper)", R::kRate));
-    v.number("phi", p.phi, magnitude("rad", "constant roll", R::kAngle));
-    v.number("theta", p.theta, magnitude("rad", "constant pitch", R::kAngle));
-    v.number("psi0", p.psi0, magnitude("rad", "heading at t = 0", R::kAngle));
-    v.number("psi_rate", p.psi_rate, magnitude("rad/s", "heading rate", R::kRate));
+    v.number(UUVTRACK_NVP(p, radius), nonNegative("m", "helix radius R, Sec. 5.2.1", R::kPosition));
+    v.number(UUVTRACK_NVP(p, omega), magnitude("rad/s", "angular rate around the axis", R::kRate));
+    v.number(UUVTRACK_NVP(p, phase), magnitude("rad", "phase at t = 0", R::kAngle));
+    v.number(UUVTRACK_NVP(p, x_c), magnitude("m", "axis position north", R::kPosition));
+    v.number(UUVTRACK_NVP(p, y_c), magnitude("m", "axis position east", R::kPosition));
+    v.number(UUVTRACK_NVP(p, z0), magnitude("m", "depth at t = 0", R::kPosition));
+    v.number(UUVTRACK_NVP(p, climb_rate), magnitude("m/s", "dz_d/dt (positive: deeper)", R::kRate));
+    v.number(UUVTRACK_NVP(p, phi), magnitude("rad", "constant roll", R::kAngle));
+    v.number(UUVTRACK_NVP(p, theta), magnitude("rad", "constant pitch", R::kAngle));
+    v.number(UUVTRACK_NVP(p, psi0), magnitude("rad", "heading at t = 0", R::kAngle));
+    v.number(UUVTRACK_NVP(p, psi_rate), magnitude("rad/s", "heading rate", R::kRate));
   }
 
   Reference<Scalar> evaluate(Scalar t) const {
@@ -153,14 +154,14 @@ struct PlanarSineParams {
   template <class Self, class V>
   static void describe(Self& p, V& v) {
     using R = TrajectoryRange<Scalar>;
-    v.number("speed", p.speed, magnitude("m/s", "along-x speed (> 0 for tangent)", R::kRate));
-    v.number("amplitude", p.amplitude, magnitude("m", "A, Sec. 5.2.2", R::kPosition));
-    v.number("omega", p.omega, magnitude("rad/s", "angular frequency", R::kRate));
-    v.number("x0", p.x0, magnitude("m", "x at t = 0", R::kPosition));
-    v.number("y0", p.y0, magnitude("m", "y offset", R::kPosition));
-    v.number("z0", p.z0, magnitude("m", "depth", R::kPosition));
-    v.choice("heading", p.heading, kSineHeadingNames, "how psi_d is chosen");
-    v.number("psi_amplitude", p.psi_amplitude,
+    v.number(UUVTRACK_NVP(p, speed), magnitude("m/s", "along-x speed (> 0 for tangent)", R::kRate));
+    v.number(UUVTRACK_NVP(p, amplitude), magnitude("m", "A, Sec. 5.2.2", R::kPosition));
+    v.number(UUVTRACK_NVP(p, omega), magnitude("rad/s", "angular frequency", R::kRate));
+    v.number(UUVTRACK_NVP(p, x0), magnitude("m", "x at t = 0", R::kPosition));
+    v.number(UUVTRACK_NVP(p, y0), magnitude("m", "y offset", R::kPosition));
+    v.number(UUVTRACK_NVP(p, z0), magnitude("m", "depth", R::kPosition));
+    v.choice(UUVTRACK_NVP(p, heading), kSineHeadingNames, "how psi_d is chosen");
+    v.number(UUVTRACK_NVP(p, psi_amplitude),
              magnitude("rad", "heading amplitude (cosine only)", R::kAngle));
   }
 
@@ -245,7 +246,7 @@ struct Trajectory {
   /// `type`, then the members of the chosen type only.
   template <class Self, class V>
   static void describe(Self& p, V& v) {
-    v.choice("type", p.type, kTrajectoryTypeNames, "the trajectory type");
+    v.choice(UUVTRACK_NVP(p, type), kTrajectoryTypeNames, "the trajectory type");
     switch (p.type) {
       case TrajectoryType::kSetpoint:
         return describeParams(p.setpoint, v);

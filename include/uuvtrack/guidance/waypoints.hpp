@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// A waypoint mission as a smooth reference: straight legs between given poses, each flown
-/// rest to rest with an S-curve speed profile (docs/equations.md, "Waypoint missions").
+/// rest to rest with an S-curve speed profile (docs/equations.md, W-1).
 ///
 /// Leg i runs from pose p_i to p_{i+1} along eta_d = p_i + sigma(t) (p_{i+1} - p_i), with
 /// the path parameter sigma going from 0 to 1. Its rate follows a trapezoid whose ramps are
@@ -49,18 +49,18 @@ struct WaypointParams {
   static void describe(Self& p, V& v) {
     using std::array;
     constexpr Scalar kPosition = Scalar(1e6), kRate = Scalar(1e2);
-    v.vectorList("poses", p.poses, p.count,
+    v.vectorList(UUVTRACK_NVP(p, poses), p.count,
                  magnitude("m, rad", "waypoints: x y z phi theta psi each (at least 2)", kPosition)
                      .list()
                      .require());
-    v.numberList("leg_speeds", p.leg_speeds, p.leg_speed_count,
+    v.numberList(UUVTRACK_NVP(p, leg_speeds), p.leg_speed_count,
                  nonNegative("m/s", "speed of each leg (count - 1 of them; 0: `speed`)", kRate));
-    v.number("speed", p.speed, positive("m/s", "largest linear speed of a leg", kRate));
-    v.number("acceleration", p.acceleration,
+    v.number(UUVTRACK_NVP(p, speed), positive("m/s", "largest linear speed of a leg", kRate));
+    v.number(UUVTRACK_NVP(p, acceleration),
              positive("m/s^2", "largest linear acceleration", kRate));
-    v.number("angular_rate", p.angular_rate,
+    v.number(UUVTRACK_NVP(p, angular_rate),
              positive("rad/s", "largest rate of each Euler angle", kRate));
-    v.number("angular_acceleration", p.angular_acceleration,
+    v.number(UUVTRACK_NVP(p, angular_acceleration),
              positive("rad/s^2", "largest acceleration of each Euler angle", kRate));
   }
 

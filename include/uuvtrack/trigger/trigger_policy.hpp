@@ -63,22 +63,21 @@ struct TriggerPolicyParams {
 
   template <class Self, class V>
   static void describe(Self& p, V& v) {
-    v.choice("kind", p.kind, kTriggerPolicyNames, "which trigger rule the gate applies");
+    v.choice(UUVTRACK_NVP(p, kind), kTriggerPolicyNames, "which trigger rule the gate applies");
     v.number(
-        "theta", p.theta,
+        UUVTRACK_NVP(p, theta),
         positive("-", "dynamic: weight of the static margin in eta + theta g <= 0", Scalar(1e6)));
-    v.number("lambda", p.lambda,
+    v.number(UUVTRACK_NVP(p, lambda),
              positive("1/s", "dynamic: decay rate of the internal variable eta", Scalar(1e3)));
-    v.number("filter_time_constant", p.filter_time_constant,
+    v.number(UUVTRACK_NVP(p, filter_time_constant),
              nonNegative("s", "filtered: time constant of the command's low-pass (0: static)",
                          Scalar(1e3)));
-    v.number("confirm_samples", p.confirm_samples,
-             NumberSpec<Scalar>{paramDoc("-"),
-                                paramDoc("confirmed: consecutive samples at which the static "
-                                         "rule must hold with one sign (a fraction rounds up; "
-                                         "1: static)"),
-                                Scalar(1), Scalar(100), true, false, true, false, true});
-    v.flag("event_at_limit", p.event_at_limit,
+    v.number(UUVTRACK_NVP(p, confirm_samples),
+             between("-",
+                     "confirmed: consecutive samples at which the static rule must hold with one "
+                     "sign (a fraction rounds up; 1: static)",
+                     Scalar(1), Scalar(100)));
+    v.flag(UUVTRACK_NVP(p, event_at_limit),
            "also an event when the candidate reaches the thrust limit and the held value is not "
            "there (the relative threshold would hold up to sigma tau_max short of it)");
   }
