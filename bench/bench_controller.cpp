@@ -23,11 +23,11 @@ ControllerParams<S> paramsFor(ControllerKind kind) {
   return castParams<ControllerParams, S>(scenario(kScenario).controller(kind));
 }
 
-/// KindController<S>::update, the whole control period (loops + gate + status).
+/// sim::KindController<S>::update, the whole control period (loops + gate + status).
 template <class S>
 void BM_ControllerStep(benchmark::State& state, ControllerKind kind) {
   const auto& in = recordedInputs<S>(kScenario, kind);
-  KindController<S> ctrl(paramsFor<S>(kind));
+  sim::KindController<S> ctrl(paramsFor<S>(kind));
   std::size_t k = 0;
   const AllocationProbe probe;
   for (auto _ : state) {

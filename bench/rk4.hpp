@@ -39,7 +39,7 @@ inline void rk4Advance(const sim::CvodePlant& plant, double t0, double t1, int n
 template <class Advance>
 sim::Vec12 closedLoop(const sim::Scenario& sc, ControllerKind kind, Advance&& advance,
                       std::vector<Vector6<double>>* sent = nullptr) {
-  KindController<double> ctrl(sc.controller(kind));
+  sim::KindController<double> ctrl(sc.controller(kind));
   sim::Vec12 x;
   x << sc.eta0, sc.nu0;
   const double T = sc.control_period;

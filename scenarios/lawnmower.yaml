@@ -1,7 +1,7 @@
 # A lawnmower survey: five parallel 20 m legs at 5 m depth, 4 m apart, flown at 0.5 m/s with
 # a 180 deg point turn while crossing over to the next leg, against the paper's Sec. 5.1
 # disturbances. The reference is the waypoint type (S-curve legs, rest at every waypoint;
-# docs/equations.md, "Waypoint missions"). The final window of the claims lies in the
+# docs/equations.md, W-1). The final window of the claims lies in the
 # cruise of the last leg, so they are tracking figures, not station keeping.
 name: lawnmower
 description: "Lawnmower survey: 5 legs of 20 m, 4 m apart, 5 m depth, 0.5 m/s, Sec. 5.1 disturbances, 0.2 m/s current to the east"

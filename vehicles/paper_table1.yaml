@@ -1,5 +1,5 @@
 # The vehicle of Ju et al. 2025 (J. Mar. Sci. Eng. 13, 879), Table 1, in the paper's own
-# model, eq. (6) (docs/equations.md, part 1). These are the defaults of VehicleParams
+# model, eq. (6) (docs/equations.md, M-1 to M-8). These are the defaults of VehicleParams
 # (include/uuvtrack/dynamics/vehicle_params.hpp) and the `preset: table1` of a scenario's
 # `vehicle` section; tests/sim/test_vehicle_files.cpp checks that the three agree.
 description: "Ju et al. 2025, Table 1 (the paper's eq. (6) model)"

@@ -4,7 +4,7 @@
 /// method, adaptive step): the one-step alternative to CvodePlant. A thrust change at a
 /// sample restarts a multistep method at order 1 with a tiny step; ERKStep restarts with
 /// ERKStepReset (one RHS evaluation: the first stage) and the step size carried over.
-/// Same interface as CvodePlant (simulation.cpp runs either). Host-only.
+/// Same interface as CvodePlant (run/run.cpp runs either). Host-only.
 #include <memory>
 #include <string>
 

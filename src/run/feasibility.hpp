@@ -2,7 +2,7 @@
 /// \file
 /// Feasibility of a reference: the generalized force a vehicle needs to follow eta_d(t)
 /// exactly, against the force it has, per channel (docs/simulator.md, "Feasibility check";
-/// docs/equations.md, "Force a reference needs"). Host-only.
+/// docs/equations.md, W-2). Host-only.
 #include <array>
 #include <cmath>
 #include <cstddef>

@@ -12,7 +12,7 @@
 #include "uuvtrack/core/types.hpp"
 #include "uuvtrack/guidance/reference.hpp"
 
-namespace uuvtrack {
+namespace uuvtrack::sim {
 
 /// The controller selected by ControllerParams::kind at run time:
 ///  - kEdlismc: DualLoopIsmc behind the event-trigger gate (params.trigger);
@@ -98,4 +98,4 @@ class KindController {
   Controller<DualLoopPid<Scalar>, Output> dlpid_;
 };
 
-}  // namespace uuvtrack
+}  // namespace uuvtrack::sim

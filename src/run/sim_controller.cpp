@@ -1,5 +1,7 @@
 #include "run/sim_controller.hpp"
 
+#include <utility>
+
 #include "run/kind_controller.hpp"
 #include "uuvtrack/control/thruster_controller.hpp"
 
@@ -7,10 +9,11 @@ namespace uuvtrack::sim {
 
 namespace {
 
-/// The paper's model: the kind chosen at run time, KindController<double>.
-class PaperModelController final : public SimController {
+/// A kind chosen at run time on six force channels: KindController<double>. The paper's
+/// model for every kind, and PID / DLPID on any vehicle without thrusters (they need no model).
+class KindModelController final : public SimController {
  public:
-  explicit PaperModelController(const ControllerParams<double>& p) : c_(p) {}
+  explicit KindModelController(const ControllerParams<double>& p) : c_(p) {}
   const Vec6& update(double t, const Vec6& eta, const Vec6& nu,
                      const Reference<double>& ref) override {
     return c_.update(t, eta, nu, ref);
@@ -21,42 +24,30 @@ class PaperModelController final : public SimController {
   KindController<double> c_;
 };
 
-/// The general model, six force channels: the ISMC kinds with GeneralModel in the speed
-/// loop behind the six-channel output (as on the paper's model); PID and DLPID need no
-/// model (KindController).
+/// The ISMC kinds on the general model, six force channels: GeneralModel in the speed loop
+/// behind the six-channel output (as on the paper's model).
 class GeneralModelController final : public SimController {
  public:
   using Law = DualLoopIsmc<double, GeneralModel<double>>;
   GeneralModelController(const ControllerParams<double>& p, const GeneralVehicleParams<double>& m)
-      : ismc_(isIsmc(p.kind)),
-        law_(p, {}, p.kind == ControllerKind::kEdlismc, GeneralModel<double>(m),
-             ClipActuation<double>(p.tau_max)),
-        other_(p) {}
+      : c_(p, {}, p.kind == ControllerKind::kEdlismc, GeneralModel<double>(m),
+           ClipActuation<double>(p.tau_max)) {}
   const Vec6& update(double t, const Vec6& eta, const Vec6& nu,
                      const Reference<double>& ref) override {
-    return ismc_ ? law_.update(t, eta, nu, ref) : other_.update(t, eta, nu, ref);
+    return c_.update(t, eta, nu, ref);
   }
-  const ControllerStatus<double>& status() const override {
-    return ismc_ ? law_.status() : other_.status();
-  }
+  const ControllerStatus<double>& status() const override { return c_.status(); }
 
  private:
-  static bool isIsmc(ControllerKind kind) {
-    return kind == ControllerKind::kEdlismc || kind == ControllerKind::kDlismc;
-  }
-  bool ismc_;
-  Controller<Law, ForceOutput<double>> law_;
-  KindController<double> other_;
+  Controller<Law, ForceOutput<double>> c_;
 };
 
 /// The general model with thrusters: the kind's law in front of the thrusters.
 template <class Law>
 class ThrusterVehicleController final : public SimController {
  public:
-  template <class... LawArgs>
-  ThrusterVehicleController(const ControllerParams<double>& p, const SimThrusterSetup& setup,
-                            const LawArgs&... law_args)
-      : c_(p, setup, p.kind == ControllerKind::kEdlismc, law_args...) {}
+  using Built = ThrusterController<Law, kSimThrusters, kSimCurvePoints>;
+  explicit ThrusterVehicleController(Built c) : c_(std::move(c)) {}
   const Vec6& update(double t, const Vec6& eta, const Vec6& nu,
                      const Reference<double>& ref) override {
     c_.update(t, eta, nu, ref);
@@ -66,31 +57,31 @@ class ThrusterVehicleController final : public SimController {
   const SimThrusterStatus* thrusters() const override { return &c_.outputStatus(); }
 
  private:
-  ThrusterController<Law, kSimThrusters, kSimCurvePoints> c_;
+  Built c_;
 };
+
+template <class Law>
+std::unique_ptr<SimController> withThrusters(const ControllerParams<double>& p,
+                                             const SimThrusterSetup& setup) {
+  using Built = typename ThrusterVehicleController<Law>::Built;
+  return std::make_unique<ThrusterVehicleController<Law>>(
+      Built(p, setup, p.kind == ControllerKind::kEdlismc));
+}
 
 }  // namespace
 
 std::unique_ptr<SimController> makeController(const Scenario& sc, ControllerKind kind) {
   const ControllerParams<double>& p = sc.controller(kind);
-  if (sc.vehicle_model == VehicleModelKind::kPaper)
-    return std::make_unique<PaperModelController>(p);
+  const bool ismc = kind == ControllerKind::kEdlismc || kind == ControllerKind::kDlismc;
+  if (sc.vehicle_model == VehicleModelKind::kPaper || (!sc.has_thrusters && !ismc))
+    return std::make_unique<KindModelController>(p);
   if (!sc.has_thrusters)
     return std::make_unique<GeneralModelController>(p, sc.general_controller_model);
-  switch (kind) {
-    case ControllerKind::kPid:
-      return std::make_unique<ThrusterVehicleController<Pid<double>>>(p, sc.thrusters);
-    case ControllerKind::kDlpid:
-      return std::make_unique<ThrusterVehicleController<DualLoopPid<double>>>(p, sc.thrusters);
-    case ControllerKind::kEdlismc:
-    case ControllerKind::kDlismc:
-      break;
-  }
+  if (kind == ControllerKind::kPid) return withThrusters<Pid<double>>(p, sc.thrusters);
+  if (kind == ControllerKind::kDlpid) return withThrusters<DualLoopPid<double>>(p, sc.thrusters);
   using Law = ThrusterIsmc<double, kSimThrusters>;
-  return std::make_unique<ThrusterVehicleController<Law>>(
-      p, sc.thrusters, GeneralModel<double>(sc.general_controller_model),
-      AllocatedActuation<double, kSimThrusters>(sc.thrusters.allocator(), p.tau_max,
-                                                sc.thrusters.allocation));
+  return std::make_unique<ThrusterVehicleController<Law>>(makeThrusterIsmc(
+      p, sc.general_controller_model, sc.thrusters, kind == ControllerKind::kEdlismc));
 }
 
 }  // namespace uuvtrack::sim

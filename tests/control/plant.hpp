@@ -105,7 +105,7 @@ struct RunResult {
 
 /// Runs `controller` on the plant for `duration` s with the reference `ref(t)`.
 template <class S, class RefFn>
-inline RunResult runClosedLoop(uuvtrack::KindController<S>& controller,
+inline RunResult runClosedLoop(uuvtrack::sim::KindController<S>& controller,
                                const uuvtrack::Model<S>& plant, PlantState<S> x, RefFn ref,
                                S duration, S late, S disturbance_scale) {
   RunResult res;

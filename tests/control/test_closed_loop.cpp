@@ -53,7 +53,7 @@ template <class S>
 void checkRun(ControllerKind kind, bool trajectory, const Bounds& b) {
   const ControllerParams<S> p = closedLoopParams<S>(kind);
   REQUIRE(validate(p).ok);
-  KindController<S> c(p);
+  sim::KindController<S> c(p);
   const Model<S> plant(p.model);
   PlantState<S> x;
   x.eta = vec6<S>(1.0, -1.0, 0.5, 0.1, 0.05, 0.2);  // 1.5 m and 0.2 rad off
@@ -108,7 +108,7 @@ TEMPLATE_TEST_CASE("closed loop: EDLISMC transmits less than DLISMC", "[control]
   unsigned counts[2] = {0, 0};
   const ControllerKind kinds[2] = {ControllerKind::kEdlismc, ControllerKind::kDlismc};
   for (int i = 0; i < 2; ++i) {
-    KindController<S> c(closedLoopParams<S>(kinds[i]));
+    sim::KindController<S> c(closedLoopParams<S>(kinds[i]));
     const Model<S> plant(c.params().model);
     PlantState<S> x;
     x.eta = vec6<S>(1.0, -1.0, 0.5, 0.1, 0.05, 0.2);
@@ -127,7 +127,7 @@ TEMPLATE_TEST_CASE("the default parameters validate and converge (every kind)", 
   for (int k = 0; k < 4; ++k) {
     const ControllerParams<S> p = defaultControllerParams<S>(static_cast<ControllerKind>(k));
     REQUIRE(validate(p).ok);
-    KindController<S> c(p);
+    sim::KindController<S> c(p);
     const Model<S> plant(p.model);
     PlantState<S> x;
     x.eta = vec6<S>(1.0, -1.0, 0.5, 0.1, 0.05, 0.2);

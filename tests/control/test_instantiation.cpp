@@ -8,6 +8,10 @@
 #include "uuvtrack/guidance/waypoints.hpp"
 
 namespace uuvtrack {
+namespace sim {
+template class KindController<float>;
+template class KindController<double>;
+}  // namespace sim
 template class EventTriggerGate<float, 6>;
 template class EventTriggerGate<double, 6>;
 template class EventTriggerGate<float, 1>;
@@ -22,8 +26,6 @@ template class Pid<float>;
 template class Pid<double>;
 template class DualLoopPid<float>;
 template class DualLoopPid<double>;
-template class KindController<float>;
-template class KindController<double>;
 template class ControllerBase<DualLoopIsmc<float>, float>;
 template class ControllerBase<DualLoopIsmc<double>, double>;
 template class ControllerBase<Pid<float>, float>;

@@ -21,6 +21,8 @@ std::atomic<long> g_eigen_assert_failures{0};
 #include "run/kind_controller.hpp"
 #include "uuvtrack/control/controller.hpp"
 #include "uuvtrack/control/static_controller.hpp"
+#include "uuvtrack/control/thruster_controller.hpp"
+#include "uuvtrack/dynamics/presets/bluerov2_heavy.hpp"
 
 namespace {
 std::atomic<long> g_allocations{0};
@@ -75,7 +77,13 @@ TEMPLATE_TEST_CASE("no heap allocation in any update()", "[control][trigger]", f
     p.ismc.anti_windup = AntiWindup::kConditional;  // every branch
     p.ismc.nu_d_dot =
         (kind % 2 == 0) ? NuDotDesiredSource::kAnalytic : NuDotDesiredSource::kBackwardDifference;
-    KindController<S> c(p);
+    sim::KindController<S> c(p);
+    ThrusterSetup<S, 8, 14> setup;
+    setup.geometry = bluerov2HeavyThrusters<S>();
+    setup.thruster = t200At16V<S>();
+    setup.allocation = (kind % 2 == 0) ? SaturationMethod::kRedistribute : SaturationMethod::kScale;
+    setup.trigger = (kind < 2) ? ThrusterTrigger::kPerThruster : ThrusterTrigger::kPerDof;
+    auto thr = makeThrusterIsmc(p, bluerov2HeavyWu2018<S>(), setup, true);
     DualLoopIsmc<S> ismc(p);
     Pid<S> pid(p);
     DualLoopPid<S> dlpid(p);
@@ -84,9 +92,7 @@ TEMPLATE_TEST_CASE("no heap allocation in any update()", "[control][trigger]", f
     StaticController<S, ControllerKind::kPid> s_pid(p);
     StaticController<S, ControllerKind::kDlpid> s_dlpid(p);
     Controller<DualLoopIsmc<S>, ForceOutput<S>> gated(p, {}, true);
-    DualLoopIsmc<S> ismc_gated(p);
     EventTriggerGate<S, 6> gate(p.trigger.sigma, p.trigger.xi, S(0.2));
-    ForceOutput<S> law_output(p, {}, true);
     TriggerPolicyParams<S> dynamic_policy, filtered_policy;
     dynamic_policy.kind = TriggerPolicy::kDynamic;
     filtered_policy.kind = TriggerPolicy::kFiltered;
@@ -114,7 +120,7 @@ TEMPLATE_TEST_CASE("no heap allocation in any update()", "[control][trigger]", f
       s_pid.update(t, eta, nu, ref);
       s_dlpid.update(t, eta, nu, ref);
       gated.update(t, eta, nu, ref);
-      ismc_gated.update(t, eta, nu, ref, law_output);  // a law in front of the caller's output
+      thr.update(t, eta, nu, ref);
       gate.update(t, c.status().tau_computed);
       dynamic_gate.update(t, c.status().tau_computed);
       filtered_gate.update(t, c.status().tau_computed);

@@ -32,7 +32,7 @@ TEMPLATE_TEST_CASE("NaN / inf inputs: output held, reported, integrators untouch
     for (int bad = 0; bad < 4; ++bad) {  // NaN in eta, inf in nu, NaN in eta_d_dot, t backwards
       INFO("kind " << kind << " bad " << bad);
       const ControllerParams<S> p = robustnessParams<S>(static_cast<ControllerKind>(kind));
-      KindController<S> a(p), b(p);  // a sees the bad sample at k = 3, b never does
+      sim::KindController<S> a(p), b(p);  // a sees the bad sample at k = 3, b never does
       Vector6<S> eta, nu, tau_a, tau_b;
       Reference<S> ref;
       for (int k = 0; k < 6; ++k) {
@@ -71,7 +71,7 @@ TEMPLATE_TEST_CASE("NaN / inf inputs: output held, reported, integrators untouch
 
 TEMPLATE_TEST_CASE("a rejected first sample outputs zeros", "[control]", float, double) {
   using S = TestType;
-  KindController<S> c(defaultControllerParams<S>(ControllerKind::kEdlismc));
+  sim::KindController<S> c(defaultControllerParams<S>(ControllerKind::kEdlismc));
   Vector6<S> eta = Vector6<S>::Zero(), nu = Vector6<S>::Zero();
   eta(0) = std::numeric_limits<S>::quiet_NaN();
   const Vector6<S> out = c.update(S(0), eta, nu, Reference<S>());
@@ -90,7 +90,7 @@ TEMPLATE_TEST_CASE("status: gimbal-lock flag and saturation flags", "[control]",
   using S = TestType;
   ControllerParams<S> p = defaultControllerParams<S>(ControllerKind::kPid);
   p.cos_theta_min = S(0.1);
-  KindController<S> c(p);
+  sim::KindController<S> c(p);
   Vector6<S> eta = Vector6<S>::Zero();
   eta(0) = S(5);    // 5 m off in x: 7500 N from Kp, clipped
   eta(4) = S(1.5);  // cos 1.5 = 0.07 < 0.1

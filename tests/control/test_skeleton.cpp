@@ -139,7 +139,7 @@ void checkSameAsFacade() {
   ControllerParams<S> p = defaultControllerParams<S>(K);
   p.ismc.anti_windup = AntiWindup::kConditional;
   p.tau_max = S(100);  // clips at the start
-  KindController<S> facade(p);
+  sim::KindController<S> facade(p);
   StaticController<S, K> fixed(p);
   const Model<S> plant(p.model);
   PlantState<S> xa, xb;
@@ -178,7 +178,7 @@ void checkSameAsFacade() {
 static_assert(kReportsControllerStatus<DualLoopIsmc<float>>, "status() shape");
 static_assert(kReportsControllerStatus<Pid<double>>, "status() shape");
 static_assert(kReportsControllerStatus<DualLoopPid<float>>, "status() shape");
-static_assert(kReportsControllerStatus<KindController<double>>, "status() shape");
+static_assert(kReportsControllerStatus<sim::KindController<double>>, "status() shape");
 static_assert(kReportsControllerStatus<Controller<Pid<float>, ForceOutput<float>>>,
               "status() shape");
 static_assert(kReportsControllerStatus<StaticController<float, ControllerKind::kEdlismc>>,
@@ -195,7 +195,8 @@ static_assert(
     std::is_same<StaticController<double, ControllerKind::kDlpid>::Law, DualLoopPid<double>>::value,
     "DLPID law");
 static_assert(sizeof(StaticController<float, ControllerKind::kEdlismc>) <
-                  sizeof(KindController<float>) - sizeof(Pid<float>) - sizeof(DualLoopPid<float>),
+                  sizeof(sim::KindController<float>) - sizeof(Pid<float>) -
+                      sizeof(DualLoopPid<float>),
               "StaticController<kEdlismc> holds no PID");
 static_assert(std::is_base_of<Controller<DualLoopIsmc<float>, ForceOutput<float>>,
                               StaticController<float, ControllerKind::kDlismc>>::value,
@@ -243,9 +244,9 @@ TEMPLATE_TEST_CASE("guard: a rejected sample holds the last command, resume is b
     for (ControllerKind kind : kKinds) {
       INFO("kind " << controllerKindName(kind));
       const ControllerParams<S> p = params<S>(kind);
-      auto make = [&p] { return KindController<S>(p); };
-      checkGuard<KindController<S>>(make, p.period);
-      checkRejectedFirst<KindController<S>>(make);
+      auto make = [&p] { return sim::KindController<S>(p); };
+      checkGuard<sim::KindController<S>>(make, p.period);
+      checkRejectedFirst<sim::KindController<S>>(make);
     }
   }
 }
@@ -313,7 +314,7 @@ TEMPLATE_TEST_CASE("status: the same shape for every controller", "[control][sta
   for (ControllerKind kind : kKinds) {
     INFO("kind " << controllerKindName(kind));
     const ControllerParams<S> p = params<S>(kind);
-    KindController<S> c(p);
+    sim::KindController<S> c(p);
     c.update(t, eta, nu, ref);
     const ControllerStatus<S>* law = nullptr;
     if (kind == ControllerKind::kPid)

@@ -2,6 +2,7 @@
 // the achieved force the speed loop is told, the per-thruster and per-DoF gates, and the
 // anti-windup that sees what the thrusters can give.
 #include <cmath>
+#include <limits>
 #include <type_traits>
 
 #include <catch2/catch.hpp>
@@ -222,4 +223,54 @@ TEST_CASE("Thrusters: a PID law behind the allocation", "[control][allocation]")
   const Vector6<S> tau = c.law().tau();
   CHECK((c.outputStatus().tau_sent - tau).norm() < 1e-9 * (1 + tau.norm()));
   for (bool b : c.outputStatus().saturated) CHECK_FALSE(b);
+}
+
+TEMPLATE_TEST_CASE("Thrusters: a rejected sample sends nothing, resume is bit-identical",
+                   "[control][guard]", float, double) {
+  using S = TestType;
+  const auto params = defaultControllerParams<S>(ControllerKind::kEdlismc);
+  const auto setup = heavySetup<S>();
+  const auto model = bluerov2HeavyWu2018<S>();
+  auto a = makeThrusterIsmc(params, model, setup, true);
+  auto b = makeThrusterIsmc(params, model, setup, true);
+  Vector6<S> pose = Vector6<S>::Zero();
+  pose(0) = S(2);
+  pose(5) = S(0.3);
+  const Reference<S> ref = holdAt(pose);
+  Vector6<S> eta = Vector6<S>::Zero(), nu = Vector6<S>::Zero();
+  for (int k = 0; k < 12; ++k) {
+    const S t = S(0.1) * S(k);
+    eta(0) = S(0.05) * S(k);  // the vehicle moves: the commands change
+    nu(5) = S(0.01) * S(k);
+    if (k == 4) {
+      const auto before = a.outputStatus();
+      Vector6<S> bad = eta;
+      bad(3) = std::numeric_limits<S>::quiet_NaN();
+      const auto u = a.update(t, bad, nu, ref);
+      CHECK(a.status().input_rejected);
+      CHECK(u == before.u_sent);
+      for (bool s : a.outputStatus().sent) CHECK_FALSE(s);
+      for (bool s : a.status().triggered) CHECK_FALSE(s);
+      CHECK(a.outputStatus().commands == before.commands);
+      continue;
+    }
+    const auto ua = a.update(t, eta, nu, ref);
+    const auto ub = b.update(t, eta, nu, ref);
+    CHECK(ua == ub);
+    CHECK(a.outputStatus().sent == b.outputStatus().sent);
+    CHECK(a.status().triggered == b.status().triggered);
+    CHECK(a.outputStatus().tau_sent == b.outputStatus().tau_sent);
+  }
+  // The force channels marked triggered are the ones whose held force B u_sent changed.
+  auto c = makeThrusterIsmc(params, model, setup, true);
+  Vector6<S> previous = Vector6<S>::Zero();
+  for (int k = 0; k < 6; ++k) {
+    eta(1) = S(0.1) * S(k);
+    c.update(S(0.1) * S(k), eta, nu, ref);
+    const Vector6<S> tau = c.outputStatus().tau_sent;
+    CHECK(c.status().tau_sent == tau);
+    for (int j = 0; j < 6; ++j)
+      CHECK(c.status().triggered[static_cast<std::size_t>(j)] == (k == 0 || tau(j) != previous(j)));
+    previous = tau;
+  }
 }

@@ -322,8 +322,8 @@ TEMPLATE_TEST_CASE("policies: event_at_limit sends the saturated candidate the t
                    "[trigger]", float, double) {
   using S = TestType;
   using V1 = Eigen::Matrix<S, 1, 1>;
-  uuvtrack::TriggerPolicyParams<S> policy;
-  policy.event_at_limit = true;
+  uuvtrack::TriggerPolicyParams<S> policy = uuvtrack::TriggerPolicyParams<S>::paper();
+  policy.event_at_limit = true;  // the static rule with limit events
   // sigma = 0.06, xi = 4, limit 200: held 190, candidate 200 is 10 away, inside the
   // threshold 0.06 * 200 + 4 = 16, so only the limit rule fires.
   EventTriggerGate<S, 1> with(constant<S, 1>(0.06), constant<S, 1>(4.0), S(0), policy, S(200));

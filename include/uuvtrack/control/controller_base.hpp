@@ -13,6 +13,9 @@
 
 namespace uuvtrack {
 
+template <class Law, class Output>
+class Controller;
+
 /// What one update() did, for logging: the same struct for every law (DualLoopIsmc, Pid,
 /// DualLoopPid) and every Controller<Law, Output> built on one. Filled at every
 /// update(); a rejected sample only sets input_rejected, counts it and clears triggered,
@@ -20,12 +23,15 @@ namespace uuvtrack {
 template <class Scalar>
 struct ControllerStatus {
   Vector6<Scalar> tau_computed;  ///< saturated output of the control law at this sample [N, N m]
-  Vector6<Scalar> tau_sent;      ///< what the actuators hold after the gate [N, N m]
-  Vector6<Scalar> nu_d;          ///< virtual velocity (DLISMC, DLPID); J^-1 eta_d_dot for PID
-  Vector6<Scalar> s_location;    ///< location-loop sliding variables (zeros for PID/DLPID)
-  Vector6<Scalar> s_speed;       ///< speed-loop sliding variables (zeros for PID/DLPID)
-  std::array<bool, 6>
-      triggered;  ///< transmitted at this sample (all true for time-triggered kinds)
+  /// The force the actuators hold after the output [N, N m]: the gate's held value
+  /// (ForceOutput), B u_sent (ThrusterOutput), tau_computed for a law on its own.
+  Vector6<Scalar> tau_sent;
+  Vector6<Scalar> nu_d;        ///< virtual velocity (DLISMC, DLPID); J^-1 eta_d_dot for PID
+  Vector6<Scalar> s_location;  ///< location-loop sliding variables (zeros for PID/DLPID)
+  Vector6<Scalar> s_speed;     ///< speed-loop sliding variables (zeros for PID/DLPID)
+  /// Force channel sent at this sample: an event of the gate (ForceOutput; all true when
+  /// time-triggered), a change of B u_sent (ThrusterOutput), all true for a law on its own.
+  std::array<bool, 6> triggered;
   std::array<bool, 6> saturated;  ///< |tau| reached tau_max before clipping
   AttitudeStatus attitude;        ///< kNearGimbalLock when |cos theta| < cos_theta_min
   bool input_rejected;  ///< non-finite eta/nu/reference or bad t at this sample: output held
@@ -90,20 +96,6 @@ class ControllerBase {
     return status_.tau_sent;
   }
 
-  /// The same in front of an output (ForceOutput, ThrusterOutput: Controller<Law, Output>):
-  /// an accepted sample's tau_computed goes to output.send(t, ., triggered), which returns
-  /// the force the actuators hold (tau_sent); a rejected sample calls output.hold() only.
-  template <class Output>
-  const Vec6& update(Scalar t, const Vec6& eta, const Vec6& nu, const Reference<Scalar>& ref,
-                     Output& output) {
-    if (!accept(t, eta, nu, ref)) {
-      output.hold();
-      return status_.tau_sent;
-    }
-    status_.tau_sent = output.send(t, status_.tau_computed, status_.triggered);
-    return status_.tau_sent;
-  }
-
   const Status& status() const { return status_; }
   const Vec6& tau() const { return status_.tau_computed; }  ///< last valid clipped thrust
   const std::array<bool, 6>& saturated() const { return status_.saturated; }
@@ -122,6 +114,24 @@ class ControllerBase {
   bool hasPrevious() const { return has_previous_; }
 
  private:
+  template <class Law, class Output>
+  friend class Controller;
+
+  /// The same in front of an output (ForceOutput, ThrusterOutput), for Controller<Law, Output>
+  /// only (the one composition of a law and an output):
+  /// an accepted sample's tau_computed goes to output.send(t, ., triggered), which returns
+  /// the force the actuators hold (tau_sent); a rejected sample calls output.hold() only.
+  template <class Output>
+  const Vec6& update(Scalar t, const Vec6& eta, const Vec6& nu, const Reference<Scalar>& ref,
+                     Output& output) {
+    if (!accept(t, eta, nu, ref)) {
+      output.hold();
+      return status_.tau_sent;
+    }
+    status_.tau_sent = output.send(t, status_.tau_computed, status_.triggered);
+    return status_.tau_sent;
+  }
+
   Derived& derived() { return static_cast<Derived&>(*this); }
 
   // Steps 1-3 and the attitude flag; false (and the rejection recorded) when rejected.

@@ -47,7 +47,7 @@ class ForceOutput {
     triggered = gate_.status().triggered;
     return held;
   }
-  void hold() {}
+  void hold() { gate_.hold(); }
   void reset() { gate_.reset(); }
 
   const Command& command() const { return gate_.held(); }

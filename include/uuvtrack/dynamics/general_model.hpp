@@ -3,7 +3,7 @@
 /// The general 6-DoF model of Fossen 2011 (ch. 3, 4, 6, 7), in body axes about the CO:
 ///   (M_RB + M_A) nu_dot + C_RB(nu) nu + C_A(nu) nu + D(nu) nu + g(eta) = tau + tau_d,
 /// with D(nu) = D_lin + diag(D_quad) |nu|. No current (nu is the velocity relative to the
-/// water). docs/equations.md, part 4, gives the equations and where this code departs.
+/// water). docs/equations.md, G-1 to G-6, gives the equations and where this code departs.
 #include <cmath>
 
 #include "uuvtrack/core/linalg.hpp"

@@ -101,6 +101,10 @@ class EventTriggerGate {
     status_.triggered.fill(false);
   }
 
+  /// A sample whose candidate is not offered (the controller rejected it): no event, the
+  /// held value and the counters stay; only `triggered` is cleared.
+  void hold() { status_.triggered.fill(false); }
+
   /// Evaluate the trigger condition at sample time t [s] for the candidate command tau;
   /// returns the command the actuators hold from t on, eq. (40).
   const VecN& update(Scalar t, const VecN& tau) {

@@ -24,7 +24,7 @@
 /// (= 11.70 kg x 9.81), and buoyancy 112.80 N < weight (slightly heavy); the URDF of the same
 /// repository (blue_description/description/bluerov2_heavy/urdf.xacro) has mass 13.0 kg,
 /// inertia (0.26, 0.23, 0.37) and thruster positions that do not give the tcm's yaw arms
-/// (docs/equations.md, G-7). The preset keeps the yaml's numbers as printed.
+/// (docs/equations.md, G-8). The preset keeps the yaml's numbers as printed.
 #include "uuvtrack/allocation/thruster_config.hpp"
 #include "uuvtrack/allocation/thruster_model.hpp"
 #include "uuvtrack/dynamics/general_params.hpp"
