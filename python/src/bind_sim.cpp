@@ -91,21 +91,9 @@ py::dict timeseries(const sim::RunResult& run) {
   data.reserve(cols.size());
   for (auto& col : cols) data.push_back(col.mutable_data());
   for (py::ssize_t k = 0; k < n; ++k) {
-    const sim::SampleRow& r = run.rows[static_cast<std::size_t>(k)];
-    std::size_t c = 0;
-    data[c++][k] = r.t;  // same column order as writeRunFiles
-    for (const Vec6* v : {&r.eta, &r.eta_d, &r.nu, &r.nu_d, &r.tau_computed, &r.tau_sent})
-      for (int i = 0; i < 6; ++i) data[c++][k] = (*v)(i);
-    for (const bool b : r.triggered) data[c++][k] = b ? 1.0 : 0.0;
-    for (const Vec6* v : {&r.s_location, &r.s_speed, &r.e_nu})
-      for (int i = 0; i < 6; ++i) data[c++][k] = (*v)(i);
-    if (run.has_thrusters) {
-      for (const double u : r.u_sent) data[c++][k] = u;
-      for (const double f : r.thrust) data[c++][k] = f;
-      for (const bool b : r.thruster_sent) data[c++][k] = b ? 1.0 : 0.0;
-    }
-    if (run.has_current)
-      for (int i = 0; i < 3; ++i) data[c++][k] = r.current(i);
+    std::size_t c = 0;  // the column table of timeseries.csv (sim::forEachColumn)
+    sim::forEachColumn(run.rows[static_cast<std::size_t>(k)], run.has_thrusters, run.has_current,
+                       [&](double v, bool /*flag*/) { data[c++][k] = v; });
   }
   py::dict d;
   for (std::size_t c = 0; c < names.size(); ++c) d[py::str(names[c])] = cols[c];

@@ -217,25 +217,18 @@ void writeRunFiles(const Scenario& sc, const RunResult& run, const fs::path& dir
     if (!csv) throw std::runtime_error("cannot write " + (dir / "timeseries.csv").string());
     csv << csvHeader(run.has_thrusters, run.has_current) << '\n';
     char buf[32];
-    auto put = [&](double v) {
-      std::snprintf(buf, sizeof buf, ",%.10g", v);
-      csv << buf;
-    };
     for (const SampleRow& r : run.rows) {
-      std::snprintf(buf, sizeof buf, "%.10g", r.t);
-      csv << buf;
-      for (const Vec6* v : {&r.eta, &r.eta_d, &r.nu, &r.nu_d, &r.tau_computed, &r.tau_sent})
-        for (int i = 0; i < 6; ++i) put((*v)(i));
-      for (bool b : r.triggered) csv << (b ? ",1" : ",0");
-      for (const Vec6* v : {&r.s_location, &r.s_speed, &r.e_nu})
-        for (int i = 0; i < 6; ++i) put((*v)(i));
-      if (run.has_thrusters) {
-        for (double u : r.u_sent) put(u);
-        for (double f : r.thrust) put(f);
-        for (bool b : r.thruster_sent) csv << (b ? ",1" : ",0");
-      }
-      if (run.has_current)
-        for (int i = 0; i < 3; ++i) put(r.current(i));
+      bool first = true;
+      forEachColumn(r, run.has_thrusters, run.has_current, [&](double v, bool flag) {
+        const char* sep = first ? "" : ",";
+        first = false;
+        if (flag) {
+          csv << sep << (v != 0.0 ? "1" : "0");
+        } else {
+          std::snprintf(buf, sizeof buf, "%s%.10g", sep, v);
+          csv << buf;
+        }
+      });
       csv << '\n';
     }
     if (!csv) throw std::runtime_error("error writing " + (dir / "timeseries.csv").string());
