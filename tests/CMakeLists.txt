@@ -23,17 +23,23 @@ function(uuvtrack_add_test)
   cmake_parse_arguments(T "" "NAME" "SOURCES;LABELS;LIBS" ${ARGN})
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE uuvtrack::uuvtrack uuvtrack_catch_main uuvtrack_warnings ${T_LIBS})
+  # tests/support/: the shared test helpers (reference data, tolerances, the RK4 test plant).
+  target_include_directories(${T_NAME} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   target_compile_definitions(${T_NAME} PRIVATE
     UUVTRACK_REFERENCE_DIR="${UUVTRACK_REFERENCE_DIR}"
     UUVTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   catch_discover_tests(${T_NAME} PROPERTIES LABELS "${T_LABELS}")
 endfunction()
 
-add_subdirectory(model)
+# Laid out like include/uuvtrack/: one folder per module, then the simulator's tests.
+add_subdirectory(core)
+add_subdirectory(kinematics)
+add_subdirectory(dynamics)
 add_subdirectory(allocation)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/control/CMakeLists.txt)
   add_subdirectory(control)
 endif()
+add_subdirectory(trigger)
 if(UUVTRACK_BUILD_SIM AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sim/CMakeLists.txt)
   add_subdirectory(sim)
 endif()

@@ -2,7 +2,7 @@
 # KindController (src/run/kind_controller.hpp, header-only over the library), which the closed-loop
 # and guard tests use to run every kind by name.
 uuvtrack_add_test(NAME test_control
-  SOURCES test_trigger.cpp test_loops.cpp test_closed_loop.cpp test_robustness.cpp
+  SOURCES test_loops.cpp test_closed_loop.cpp test_robustness.cpp
           test_instantiation.cpp test_skeleton.cpp test_thruster_controller.cpp
   LABELS control)
 target_include_directories(test_control PRIVATE ${PROJECT_SOURCE_DIR}/src)

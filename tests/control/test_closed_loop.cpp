@@ -7,7 +7,7 @@
 #include <cstdlib>
 #include <type_traits>
 
-#include "plant.hpp"
+#include "rk4_plant.hpp"
 #include "run/kind_controller.hpp"
 #include "uuvtrack/control/controller.hpp"
 

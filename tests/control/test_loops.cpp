@@ -5,7 +5,7 @@
 #include <cmath>
 #include <type_traits>
 
-#include "plant.hpp"
+#include "rk4_plant.hpp"
 #include "uuvtrack/control/controller.hpp"
 
 using namespace uuvtrack;

@@ -7,7 +7,7 @@
 #include "run/kind_controller.hpp"
 #include "uuvtrack/control/controller.hpp"
 
-#include "plant.hpp"
+#include "rk4_plant.hpp"
 
 using namespace uuvtrack;
 using namespace uuvtrack_test;

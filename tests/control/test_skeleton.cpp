@@ -7,7 +7,7 @@
 #include <limits>
 #include <type_traits>
 
-#include "plant.hpp"
+#include "rk4_plant.hpp"
 #include "run/kind_controller.hpp"
 #include "uuvtrack/control/controller.hpp"
 #include "uuvtrack/control/static_controller.hpp"

@@ -40,7 +40,7 @@ namespace uuvtrack {
 /// A member's name and the member, for describe(): `v.number(UUVTRACK_NVP(p, period), spec)`
 /// passes "period" and p.period, so the name is written once (Drake's DRAKE_NVP). Members whose
 /// key differs from their name (a file's spelling, a list view) pass both by hand.
-#define UUVTRACK_NVP(self, member) #member, self.member
+#define UUVTRACK_NVP(self, member) #member, (self).member
 
 /// The meaning (or unit) of a parameter, as its description states it. Only the simulator's
 /// dump and documentation read it: firmware images define UUVTRACK_STRIP_PARAM_DOCS, and the

@@ -1,5 +1,5 @@
 // Consumer of the installed uuvtrack package: computes Model::accelerations() for the case worked
-// by hand in tests/model/test_model_hand.cpp and returns non-zero if a number is off.
+// by hand in tests/dynamics/test_model_hand.cpp and returns non-zero if a number is off.
 #include <cmath>
 #include <cstdio>
 
