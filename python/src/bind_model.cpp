@@ -62,11 +62,11 @@ Mat6 jacobian(const Vec6& eta) {
 }
 
 GeneralVehicleParams<double> generalPreset(const std::string& name) {
+  if (const auto* entry = findEnumByName(kGeneralVehiclePresetNames, name.c_str()))
+    return generalVehiclePreset<double>(entry->value);
   std::string all;
-  for (const auto& entry : kGeneralVehiclePresetNames) {
-    if (name == entry.name) return generalVehiclePreset<double>(entry.value);
+  for (const auto& entry : kGeneralVehiclePresetNames)
     all += (all.empty() ? "" : ", ") + std::string(entry.name);
-  }
   throw ParameterError("preset: key 'preset': '" + name + "' is not one of: " + all);
 }
 

@@ -30,7 +30,6 @@ class KindController {
   /// params assumed validated (validate(const ControllerParams&)).
   explicit KindController(const ControllerParams<Scalar>& params)
       : params_(params),
-        kind_(params.kind),
         ismc_(params, {}, params.kind == ControllerKind::kEdlismc),
         pid_(params, {}, false),
         dlpid_(params, {}, false) {}
@@ -44,7 +43,7 @@ class KindController {
 
   /// One control period (Controller::update of the active kind): tau_sent [N, N m].
   const Vec6& update(Scalar t, const Vec6& eta, const Vec6& nu, const Reference<Scalar>& ref) {
-    switch (kind_) {
+    switch (params_.kind) {
       case ControllerKind::kPid:
         return pid_.update(t, eta, nu, ref);
       case ControllerKind::kDlpid:
@@ -58,7 +57,7 @@ class KindController {
 
   /// The active controller's status (the same struct every controller reports).
   const ControllerStatus<Scalar>& status() const {
-    switch (kind_) {
+    switch (params_.kind) {
       case ControllerKind::kPid:
         return pid_.status();
       case ControllerKind::kDlpid:
@@ -71,7 +70,7 @@ class KindController {
   }
   /// Event counters of the active kind; time-triggered kinds count every accepted sample.
   const typename Output::Status& outputStatus() const {
-    switch (kind_) {
+    switch (params_.kind) {
       case ControllerKind::kPid:
         return pid_.outputStatus();
       case ControllerKind::kDlpid:
@@ -82,7 +81,7 @@ class KindController {
     }
     return ismc_.outputStatus();
   }
-  ControllerKind kind() const { return kind_; }
+  ControllerKind kind() const { return params_.kind; }
   const ControllerParams<Scalar>& params() const { return params_; }
 
   /// The concrete laws, for tests and detailed logging.
@@ -92,7 +91,6 @@ class KindController {
 
  private:
   ControllerParams<Scalar> params_;
-  ControllerKind kind_;
   Controller<DualLoopIsmc<Scalar>, Output> ismc_;
   Controller<Pid<Scalar>, Output> pid_;
   Controller<DualLoopPid<Scalar>, Output> dlpid_;
