@@ -12,6 +12,7 @@
 // Exit codes: 0 ok, 1 a run failed numerically (merge: runs missing), 2 bad input (files,
 // options), 3 an I/O or other error.
 #include <algorithm>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <exception>
@@ -185,6 +186,8 @@ void printFeasibilityWarnings(const Scenario& sc) {
   for (const std::string& w : sc.warnings) std::cerr << sc.file << ": warning: " << w << '\n';
   for (const FeasibilityExcess& e : checkFeasibility(sc))
     std::cerr << sc.file << ": warning: " << feasibilityMessage(e) << '\n';
+  for (const DisturbanceRejection& r : disturbanceRejection(sc))
+    if (!r.met()) std::cerr << sc.file << ": warning: " << disturbanceRejectionMessage(r) << '\n';
 }
 
 int runCommand(const std::vector<std::string>& files, const std::vector<std::string>& controllers,
@@ -394,6 +397,31 @@ std::string unusableOutput(const std::string& out, const std::string& journal) {
   return {};
 }
 
+/// One warning per ISMC controller of the study whose quasi-static disturbance rejection
+/// (disturbanceRejection(), docs/equations.md C-6a) ends below the study's largest disturbance
+/// factor: its worst channel, and the share of the log-uniform draws above that factor (runs
+/// expected to lose the channel, whatever the trigger does).
+void printRejectionWarnings(const Scenario& sc, const MonteCarloConfig& c) {
+  for (ControllerKind kind : c.controllers) {
+    const DisturbanceRejection* worst = nullptr;
+    for (const DisturbanceRejection& r : disturbanceRejection(sc))
+      if (r.kind == kind && (worst == nullptr || r.factor() < worst->factor())) worst = &r;
+    if (worst == nullptr || worst->factor() >= c.disturbance_max) continue;
+    const double lo = std::max(worst->factor(), c.disturbance_min);
+    const double share = c.disturbance_max > c.disturbance_min
+                             ? std::log(c.disturbance_max / lo) /
+                                   std::log(c.disturbance_max / c.disturbance_min)
+                             : 1.0;
+    std::fprintf(stderr,
+                 "%s: warning: %s rejects the disturbance on %s only up to a factor %.3g (%.4g "
+                 "of %.4g, docs/equations.md C-6a); --disturbance-max is %g, so about %.0f %% of "
+                 "the draws exceed it and may lose that channel whatever the trigger does\n",
+                 sc.file.c_str(), controllerKindName(kind),
+                 kThrustChannelNames[static_cast<std::size_t>(worst->channel)], worst->factor(),
+                 worst->rejected(), worst->disturbance, c.disturbance_max, 100 * share);
+  }
+}
+
 int monteCarloCommand(MonteCarloArgs& a) {
   Scenario sc;
   try {
@@ -427,6 +455,7 @@ int monteCarloCommand(MonteCarloArgs& a) {
     std::cerr << "uuvsim " << e.what() << "\nuuvsim: nothing was run\n";
     return 2;
   }
+  printRejectionWarnings(sc, c);
   std::string out = a.out;
   if (out.empty())
     out = "out/" + sc.name + "/montecarlo" +

@@ -9,7 +9,7 @@
 namespace uuvtrack::sim {
 
 namespace {
-constexpr const char* kThrustChannel[6] = {"tau_u", "tau_v", "tau_w", "tau_p", "tau_q", "tau_r"};
+constexpr const auto& kThrustChannel = kThrustChannelNames;
 constexpr const char* kChannelUnit[6] = {"N", "N", "N", "N m", "N m", "N m"};
 }  // namespace
 
@@ -89,6 +89,46 @@ std::string feasibilityMessage(const FeasibilityExcess& e) {
                 "%.4g %s against %.4g %s available (largest %.4g %s at t = %g s)",
                 kThrustChannel[i], e.time, e.required, kChannelUnit[i], e.available,
                 kChannelUnit[i], e.worst, kChannelUnit[i], e.worst_time);
+  return buf;
+}
+
+std::vector<DisturbanceRejection> disturbanceRejection(const Scenario& sc) {
+  const bool general = sc.vehicle_model == VehicleModelKind::kGeneral;
+  const Matrix6<double> M_general =
+      general ? GeneralModel<double>(sc.general_controller_model).M() : Matrix6<double>::Zero();
+  std::vector<DisturbanceRejection> out;
+  for (ControllerKind kind : {ControllerKind::kEdlismc, ControllerKind::kDlismc}) {
+    const ControllerParams<double>& p = sc.controller(kind);
+    const Matrix6<double> M = general ? M_general : Matrix6<double>(Model<double>(p.model).M());
+    const auto& speed = p.ismc.speed;
+    const auto& location = p.ismc.location;
+    for (int j = 0; j < 6; ++j) {
+      if (sc.has_thrusters && !sc.thrusters.actuated[j]) continue;
+      DisturbanceRejection r;
+      r.kind = kind;
+      r.channel = j;
+      r.speed = M(j, j) * speed.eps(j) / speed.alpha1(j);
+      r.speed_gain = M(j, j) * speed.alpha2(j) / speed.alpha1(j);
+      r.location_authority = location.eps(j) / location.alpha1(j);
+      r.location_rate = location.alpha2(j) / location.alpha1(j);
+      r.location = r.speed_gain * r.location_authority;
+      r.disturbance = std::abs(sc.disturbance.amplitude(j));
+      out.push_back(r);
+    }
+  }
+  return out;
+}
+
+std::string disturbanceRejectionMessage(const DisturbanceRejection& r) {
+  const auto i = static_cast<std::size_t>(r.channel);
+  char buf[480];
+  std::snprintf(buf, sizeof buf,
+                "%s rejects at most %.4g %s of constant disturbance on %s with no steady error "
+                "(%.4g from the speed loop's sliding term, eq. (50), %.4g from the location "
+                "loop's), less than the amplitude %.4g %s; held at that amplitude the pose "
+                "error would settle near %.3g (docs/equations.md C-6a)",
+                controllerKindName(r.kind), r.rejected(), kChannelUnit[i], kThrustChannel[i],
+                r.speed, r.location, r.disturbance, kChannelUnit[i], r.poseError(r.disturbance));
   return buf;
 }
 

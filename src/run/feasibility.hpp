@@ -6,7 +6,9 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <algorithm>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -109,5 +111,50 @@ std::vector<FeasibilityExcess> checkFeasibility(const Scenario& scenario);
 
 /// The line printed for one excess (after "warning: ").
 std::string feasibilityMessage(const FeasibilityExcess& excess);
+
+/// How much constant disturbance one channel of an ISMC controller rejects with no steady
+/// error (docs/equations.md C-6a). Both loops take a constant disturbance up with their
+/// sliding terms, each bounded because sat(S) is (the integral h acts only through S): the
+/// speed loop up to a_s = M_jj eps_j / alpha1_j of generalized force (the paper's condition
+/// eq. (50) without its trigger term), the location loop up to a_l = eps_j / alpha1_j of rate,
+/// which the speed loop's proportional term k_s = M_jj alpha2_j / alpha1_j turns into force.
+/// A larger disturbance d leaves a rate error (d - a_s) / k_s and, past a_l, a pose error
+/// ((d - a_s) / k_s - a_l) / K_l (K_l = alpha2 / alpha1 of the location loop): a quasi-static
+/// bound (constant disturbance, level attitude, each channel alone), a warning, not a proof.
+struct DisturbanceRejection {
+  ControllerKind kind = ControllerKind::kDlismc;
+  int channel = 0;           ///< 0..5: tau_u ... tau_r (and x ... psi)
+  double speed = 0;          ///< a_s [N, N m]
+  double location = 0;       ///< k_s a_l [N, N m]
+  double disturbance = 0;    ///< |disturbance amplitude_j| of the scenario [N, N m]
+  double location_rate = 0;  ///< K_l [1/s]
+  double speed_gain = 0;     ///< k_s [N s/m, N m s]
+  double location_authority = 0;  ///< a_l [m/s, rad/s]
+  /// The largest constant disturbance rejected with no steady error [N, N m].
+  double rejected() const { return speed + location; }
+  /// rejected() / disturbance: the largest factor on the scenario's amplitude that the
+  /// controller rejects (infinite without disturbance).
+  double factor() const {
+    return disturbance > 0 ? rejected() / disturbance : std::numeric_limits<double>::infinity();
+  }
+  bool met() const { return disturbance <= rejected(); }
+  /// The steady pose error a constant disturbance d leaves [m, rad] (0 up to rejected()).
+  double poseError(double d) const {
+    const double rate = std::max(0.0, std::abs(d) - speed) / speed_gain;
+    return std::max(0.0, rate - location_authority) / location_rate;
+  }
+};
+
+/// The generalized force channels' names, tau_u ... tau_r.
+inline constexpr const char* kThrustChannelNames[6] = {"tau_u", "tau_v", "tau_w",
+                                                       "tau_p", "tau_q", "tau_r"};
+
+/// disturbanceRejection(): per actuated channel of the scenario's edlismc and dlismc, with
+/// M_jj of the controllers' model (paper), or of the general controller model's rigid-body
+/// plus added mass. EDLISMC's hold error (the trigger term of eq. (50)) is not counted.
+std::vector<DisturbanceRejection> disturbanceRejection(const Scenario& scenario);
+
+/// The line printed for a channel whose disturbance is not rejected (after "warning: ").
+std::string disturbanceRejectionMessage(const DisturbanceRejection& r);
 
 }  // namespace uuvtrack::sim

@@ -62,3 +62,6 @@ uuvtrack_add_test(NAME test_sim_estimator
   SOURCES test_estimator.cpp
   LABELS sim
   LIBS uuvsim_core)
+
+# The quasi-static disturbance rejection of the ISMC kinds (docs/equations.md C-6a).
+target_sources(test_sim PRIVATE test_disturbance_rejection.cpp)
