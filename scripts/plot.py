@@ -301,6 +301,12 @@ def held_command_figure(name, d, thrusters, path):
                     "sent, held between events" if not thrusters else "given by the held thruster commands",
                     "event: new command sent" if not thrusters else "a thruster command sent")
         axes[row][0].set_ylabel(f"tau_{ch} [{DOF_UNIT[row]}]")
+    what = "per-DoF force from the thrusters" if thrusters else "per-channel force"
+    finish_held_figure(fig, axes, window, f"{name}: EDLISMC {what}, computed vs held", 0.965, path)
+
+
+def finish_held_figure(fig, axes, window, title, title_y, path):
+    """Titles, time labels and the shared legend of a two-column held-command figure, saved."""
     axes[0][0].set_title("whole run")
     axes[0][1].set_title(f"{window[0]:.0f}-{window[1]:.0f} s")
     axes[-1][0].set_xlabel("t [s]")
@@ -308,9 +314,8 @@ def held_command_figure(name, d, thrusters, path):
     handles, _ = axes[0][1].get_legend_handles_labels()
     handles.append(Patch(color="0.85", label="zoomed window (right)"))
     fig.legend(handles=handles, loc="upper center", ncol=4, fontsize=8, bbox_to_anchor=(0.5, 1.0))
-    what = "per-DoF force from the thrusters" if thrusters else "per-channel force"
-    fig.suptitle(f"{name}: EDLISMC {what}, computed vs held", y=0.965, fontsize=11)
-    fig.tight_layout(rect=(0, 0, 1, 0.955))
+    fig.suptitle(title, y=title_y, fontsize=11)
+    fig.tight_layout(rect=(0, 0, 1, title_y - 0.01))
     save(fig, path)
 
 
@@ -323,16 +328,7 @@ def thrusters_figure(name, d, path):
         held_panels(axes[row], d["t"], d[f"thrust{i}"], d[f"u{i}"], d[f"trig_t{i}"], window,
                     "thrust given (spin-up, dead band)", "command held [N]", "command sent")
         axes[row][0].set_ylabel(f"t{i} [N]")
-    axes[0][0].set_title("whole run")
-    axes[0][1].set_title(f"{window[0]:.0f}-{window[1]:.0f} s")
-    axes[-1][0].set_xlabel("t [s]")
-    axes[-1][1].set_xlabel("t [s]")
-    handles, _ = axes[0][1].get_legend_handles_labels()
-    handles.append(Patch(color="0.85", label="zoomed window (right)"))
-    fig.legend(handles=handles, loc="upper center", ncol=4, fontsize=8, bbox_to_anchor=(0.5, 1.0))
-    fig.suptitle(f"{name}: EDLISMC thruster commands and thrust", y=0.972, fontsize=11)
-    fig.tight_layout(rect=(0, 0, 1, 0.962))
-    save(fig, path)
+    finish_held_figure(fig, axes, window, f"{name}: EDLISMC thruster commands and thrust", 0.972, path)
 
 
 # ------------------------------------------------------------------ transmissions
