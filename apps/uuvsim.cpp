@@ -408,10 +408,10 @@ void printRejectionWarnings(const Scenario& sc, const MonteCarloConfig& c) {
       if (r.kind == kind && (worst == nullptr || r.factor() < worst->factor())) worst = &r;
     if (worst == nullptr || worst->factor() >= c.disturbance_max) continue;
     const double lo = std::max(worst->factor(), c.disturbance_min);
-    const double share = c.disturbance_max > c.disturbance_min
-                             ? std::log(c.disturbance_max / lo) /
-                                   std::log(c.disturbance_max / c.disturbance_min)
-                             : 1.0;
+    const double share =
+        c.disturbance_max > c.disturbance_min
+            ? std::log(c.disturbance_max / lo) / std::log(c.disturbance_max / c.disturbance_min)
+            : 1.0;
     std::fprintf(stderr,
                  "%s: warning: %s rejects the disturbance on %s only up to a factor %.3g (%.4g "
                  "of %.4g, docs/equations.md C-6a); --disturbance-max is %g, so about %.0f %% of "

@@ -3,10 +3,10 @@
 /// Feasibility of a reference: the generalized force a vehicle needs to follow eta_d(t)
 /// exactly, against the force it has, per channel (docs/simulator.md, "Feasibility check";
 /// docs/equations.md, W-2). Host-only.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
-#include <algorithm>
 #include <functional>
 #include <limits>
 #include <string>
@@ -123,12 +123,12 @@ std::string feasibilityMessage(const FeasibilityExcess& excess);
 /// bound (constant disturbance, level attitude, each channel alone), a warning, not a proof.
 struct DisturbanceRejection {
   ControllerKind kind = ControllerKind::kDlismc;
-  int channel = 0;           ///< 0..5: tau_u ... tau_r (and x ... psi)
-  double speed = 0;          ///< a_s [N, N m]
-  double location = 0;       ///< k_s a_l [N, N m]
-  double disturbance = 0;    ///< |disturbance amplitude_j| of the scenario [N, N m]
-  double location_rate = 0;  ///< K_l [1/s]
-  double speed_gain = 0;     ///< k_s [N s/m, N m s]
+  int channel = 0;                ///< 0..5: tau_u ... tau_r (and x ... psi)
+  double speed = 0;               ///< a_s [N, N m]
+  double location = 0;            ///< k_s a_l [N, N m]
+  double disturbance = 0;         ///< |disturbance amplitude_j| of the scenario [N, N m]
+  double location_rate = 0;       ///< K_l [1/s]
+  double speed_gain = 0;          ///< k_s [N s/m, N m s]
   double location_authority = 0;  ///< a_l [m/s, rad/s]
   /// The largest constant disturbance rejected with no steady error [N, N m].
   double rejected() const { return speed + location; }

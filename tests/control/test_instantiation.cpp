@@ -54,6 +54,11 @@ template class StaticController<float, ControllerKind::kPid>;
 template class StaticController<double, ControllerKind::kPid>;
 template class StaticController<float, ControllerKind::kDlpid>;
 template class StaticController<double, ControllerKind::kDlpid>;
+// A controller whose gates compile one trigger rule (a firmware image's choice).
+template class StaticController<float, ControllerKind::kEdlismc,
+                                kTriggerRules<TriggerPolicy::kFiltered>>;
+template class Controller<ThrusterIsmc<float, 8>,
+                          ThrusterOutput<float, 8, 14, kTriggerRules<TriggerPolicy::kConfirmed>>>;
 template ValidationResult validate<float>(const ControllerParams<float>&);
 template ValidationResult validate<double>(const ControllerParams<double>&);
 template ControllerParams<float> defaultControllerParams<float>(ControllerKind);

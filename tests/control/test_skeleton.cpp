@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <limits>
+#include <string>
 #include <type_traits>
 
 #include "rk4_plant.hpp"
@@ -348,4 +349,27 @@ TEMPLATE_TEST_CASE("StaticController<K> gives the facade's tau sequence, to the 
   SECTION("kDlismc") { checkSameAsFacade<S, ControllerKind::kDlismc>(); }
   SECTION("kPid") { checkSameAsFacade<S, ControllerKind::kPid>(); }
   SECTION("kDlpid") { checkSameAsFacade<S, ControllerKind::kDlpid>(); }
+}
+
+TEMPLATE_TEST_CASE("rule sets: Controller::validate refuses a rule the gates do not compile",
+                   "[control][trigger]", float, double) {
+  using S = TestType;
+  using Filtered =
+      StaticController<S, ControllerKind::kEdlismc, kTriggerRules<TriggerPolicy::kFiltered>>;
+  ControllerParams<S> p = defaultControllerParams<S>(ControllerKind::kEdlismc);
+  p.trigger.policy.kind = TriggerPolicy::kFiltered;
+  CHECK(Filtered::validate(p).ok);
+  p.trigger.policy.kind = TriggerPolicy::kStatic;
+  CHECK(Filtered::validate(p).ok);
+  p.trigger.policy.kind = TriggerPolicy::kConfirmed;
+  const ValidationResult r = Filtered::validate(p);
+  CHECK_FALSE(r.ok);
+  CHECK(std::string(r.field) == "trigger.policy.kind");
+  // The gate with every rule takes it; a time-triggered controller does not read it.
+  CHECK(StaticController<S, ControllerKind::kEdlismc>::validate(p).ok);
+  CHECK(StaticController<S, ControllerKind::kDlismc, kTriggerRules<>>::validate(p).ok);
+  // The rest of validate(params) still applies.
+  p.trigger.policy.kind = TriggerPolicy::kFiltered;
+  p.period = S(-1);
+  CHECK_FALSE(Filtered::validate(p).ok);
 }

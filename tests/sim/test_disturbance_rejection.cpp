@@ -38,8 +38,8 @@ const DisturbanceRejection& find(const std::vector<DisturbanceRejection>& all, C
 int uuvsim(const std::string& args, std::string& log) {
   const fs::path file =
       fs::temp_directory_path() / ("uuvsim_rejection_" + std::to_string(::getpid()));
-  const std::string cmd = std::string("'") + UUVSIM_EXE + "' " + args + " > '" + file.string() +
-                          "' 2>&1";
+  const std::string cmd =
+      std::string("'") + UUVSIM_EXE + "' " + args + " > '" + file.string() + "' 2>&1";
   const int status = std::system(cmd.c_str());
   std::ifstream in(file);
   std::stringstream ss;
@@ -56,7 +56,8 @@ TEST_CASE("disturbance rejection: the two loops' sliding authorities from gains 
   const Scenario sc = loadScenario((kRoot / "scenarios/bluerov2_helix.yaml").string());
   const ControllerParams<double>& p = sc.controller(ControllerKind::kDlismc);
   // Yaw of the Heavy: M_rr = I_z + added mass N_r (vehicles/bluerov2_heavy.yaml).
-  const double M_rr = sc.general_controller_model.Iz + sc.general_controller_model.added_mass.matrix()(5, 5);
+  const double M_rr =
+      sc.general_controller_model.Iz + sc.general_controller_model.added_mass.matrix()(5, 5);
   CHECK(M_rr == Approx(0.28).epsilon(1e-12));
   const DisturbanceRejection& r = find(disturbanceRejection(sc), ControllerKind::kDlismc, kYaw);
   const double a_s = M_rr * p.ismc.speed.eps(kYaw) / p.ismc.speed.alpha1(kYaw);
@@ -81,8 +82,7 @@ TEST_CASE("disturbance rejection: the bound separates a held heading from a lost
   // heading error over the final window exceeds 0.5 rad (the quasi-static bound predicts a
   // lost heading; the sinusoid's peaks are what is held at the bound).
   const Scenario nominal = loadScenario((kRoot / "scenarios/bluerov2_helix.yaml").string());
-  const DisturbanceRejection r =
-      find(disturbanceRejection(nominal), ControllerKind::kDlismc, kYaw);
+  const DisturbanceRejection r = find(disturbanceRejection(nominal), ControllerKind::kDlismc, kYaw);
   REQUIRE(r.factor() > 1);  // the shipped file is inside its bound
   for (const double s : {0.95 * r.factor(), 1.25 * r.factor()}) {
     Scenario sc = nominal;

@@ -186,8 +186,8 @@ S noisyCommand(int k, double noise) {
 }
 
 /// Events of a one-channel gate over 100 samples of noisyCommand.
-template <class S>
-int eventsOn(EventTriggerGate<S, 1>& gate, double noise, int* first_after_step = nullptr) {
+template <class S, uuvtrack::TriggerRuleSet R>
+int eventsOn(EventTriggerGate<S, 1, R>& gate, double noise, int* first_after_step = nullptr) {
   Eigen::Matrix<S, 1, 1> tau;
   int events = 0;
   if (first_after_step) *first_after_step = -1;
@@ -493,4 +493,35 @@ TEMPLATE_TEST_CASE("policies: max_hold below min_interval is refused", "[trigger
   CHECK(uuvtrack::validate(p).ok);
   p.trigger.policy.max_hold = S(-1);
   CHECK(std::string(uuvtrack::validate(p).field) == "trigger.policy.max_hold");
+}
+
+TEMPLATE_TEST_CASE("rule sets: a gate compiled with one rule applies it as the full gate does",
+                   "[trigger]", float, double) {
+  // kTriggerRules<kFiltered> carries the filtered and the static rule. On the same noisy
+  // command it fires where the gate with every rule fires, sample by sample, for both; a
+  // policy it does not carry (dynamic) is applied as the static rule.
+  using S = TestType;
+  using uuvtrack::kTriggerRules;
+  using Filtered = EventTriggerGate<S, 1, kTriggerRules<TriggerPolicy::kFiltered>>;
+  STATIC_REQUIRE(Filtered::carries(TriggerPolicy::kFiltered));
+  STATIC_REQUIRE(Filtered::carries(TriggerPolicy::kStatic));
+  STATIC_REQUIRE_FALSE(Filtered::carries(TriggerPolicy::kDynamic));
+  STATIC_REQUIRE_FALSE(Filtered::carries(TriggerPolicy::kConfirmed));
+  STATIC_REQUIRE(EventTriggerGate<S, 1>::carries(TriggerPolicy::kConfirmed));
+  const auto sigma = constant<S, 1>(0.02);
+  const auto xi = constant<S, 1>(1.0);
+  for (const TriggerPolicy kind : {TriggerPolicy::kFiltered, TriggerPolicy::kStatic}) {
+    Filtered one(sigma, xi, S(0), policyOf<S>(kind));
+    EventTriggerGate<S, 1> all(sigma, xi, S(0), policyOf<S>(kind));
+    for (int k = 0; k < 100; ++k) {
+      const Eigen::Matrix<S, 1, 1> tau = constant<S, 1>(double(noisyCommand<S>(k, 1.5)));
+      const S t = S(0.1) * S(k);
+      CHECK(one.update(t, tau)(0) == all.update(t, tau)(0));
+      CHECK(one.status().triggered[0] == all.status().triggered[0]);
+    }
+    CHECK(one.status().count[0] == all.status().count[0]);
+  }
+  Filtered dynamic(sigma, xi, S(0), policyOf<S>(TriggerPolicy::kDynamic, 1.0, 0.2));
+  EventTriggerGate<S, 1> fixed(sigma, xi, S(0), policyOf<S>(TriggerPolicy::kStatic));
+  CHECK(eventsOn(dynamic, 1.5) == eventsOn(fixed, 1.5));
 }

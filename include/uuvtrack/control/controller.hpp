@@ -21,6 +21,7 @@
 
 #include "uuvtrack/control/controller_base.hpp"
 #include "uuvtrack/control/controller_params.hpp"
+#include "uuvtrack/control/controller_validation.hpp"
 #include "uuvtrack/core/types.hpp"
 #include "uuvtrack/guidance/reference.hpp"
 
@@ -52,7 +53,7 @@ class Controller {
   using Setup = typename Output::Setup;
   using Command = typename Output::Command;
 
-  /// params assumed validated (validate(const ControllerParams&)), setup too; params.kind is
+  /// params assumed validated (Controller::validate), setup too; params.kind is
   /// not read. event_triggered: the output's gate applies params.trigger (EDLISMC);
   /// otherwise every accepted sample is sent. law_args: what Law's constructor takes after
   /// params (nothing for the paper's model; the model and the actuation for a general-model
@@ -61,6 +62,16 @@ class Controller {
   Controller(const ControllerParams<Scalar>& params, const Setup& setup, bool event_triggered,
              const LawArgs&... law_args)
       : law_(params, law_args...), output_(params, setup, event_triggered) {}
+
+  /// The gate before construction: validate(params), and for an event-triggered controller
+  /// the trigger rule, which must be one the output's gates compile (Output::kTriggerRules;
+  /// refused at trigger.policy.kind otherwise).
+  static ValidationResult validate(const ControllerParams<Scalar>& params, bool event_triggered) {
+    if (event_triggered && !hasTriggerRule(Output::kTriggerRules, params.trigger.policy.kind))
+      return ValidationResult::failure("trigger.policy.kind",
+                                       "a rule this controller does not compile (its Rules)");
+    return uuvtrack::validate(params);
+  }
 
   /// The next update() is a first sample (every channel is sent); counters to zero.
   void reset() {

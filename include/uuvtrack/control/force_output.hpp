@@ -27,7 +27,7 @@ namespace uuvtrack {
 ///
 /// send() returns the force the actuators hold (tau_sent) and marks the force channels that
 /// changed at this sample in `triggered`.
-template <class Scalar_>
+template <class Scalar_, TriggerRuleSet Rules = kAllTriggerRules>
 class ForceOutput {
  public:
   using Scalar = Scalar_;
@@ -36,12 +36,13 @@ class ForceOutput {
   struct Setup {};
   using Command = Vec6;
   using Status = EventTriggerStatus<Scalar, 6>;
-  using Gate = EventTriggerGate<Scalar, 6>;
+  using Gate = EventTriggerGate<Scalar, 6, Rules>;
+  static constexpr TriggerRuleSet kTriggerRules = Rules;
 
   /// event_triggered: the gate applies params.trigger (with limit events at params.tau_max);
   /// otherwise every accepted sample sends every channel and the counters count samples.
   ForceOutput(const ControllerParams<Scalar>& params, const Setup& /*setup*/, bool event_triggered)
-      : gate_(makeDofGate(params, event_triggered)) {}
+      : gate_(makeDofGate<Scalar, Rules>(params, event_triggered)) {}
 
   const Vec6& send(Scalar t, const Vec6& tau_computed, std::array<bool, 6>& triggered) {
     const Vec6& held = gate_.update(t, tau_computed);

@@ -32,16 +32,21 @@ using ControlLaw = typename ControlLawOf<Scalar, K>::type;
 /// event-triggered for kEdlismc only. params.kind is not read: K decides.
 /// StaticController<S, kEdlismc> and <S, kDlismc> share their base class
 /// (Controller<DualLoopIsmc<S>, ForceOutput<S>>), so code taking the base serves both.
-template <class Scalar_, ControllerKind K>
-class StaticController : public Controller<ControlLaw<Scalar_, K>, ForceOutput<Scalar_>> {
+template <class Scalar_, ControllerKind K, TriggerRuleSet Rules = kAllTriggerRules>
+class StaticController : public Controller<ControlLaw<Scalar_, K>, ForceOutput<Scalar_, Rules>> {
  public:
   using Scalar = Scalar_;
-  using Base = Controller<ControlLaw<Scalar, K>, ForceOutput<Scalar>>;
+  using Base = Controller<ControlLaw<Scalar, K>, ForceOutput<Scalar, Rules>>;
   static constexpr ControllerKind kKind = K;
 
-  /// params assumed validated (validate(const ControllerParams&)).
+  /// params assumed validated (StaticController::validate).
   explicit StaticController(const ControllerParams<Scalar>& params)
       : Base(params, {}, K == ControllerKind::kEdlismc) {}
+
+  /// validate(params), and for kEdlismc a trigger rule in Rules.
+  static ValidationResult validate(const ControllerParams<Scalar>& params) {
+    return Base::validate(params, K == ControllerKind::kEdlismc);
+  }
 
   static constexpr ControllerKind kind() { return K; }
 };

@@ -21,18 +21,18 @@ template <class Scalar, int N>
 using ThrusterIsmc = DualLoopIsmc<Scalar, GeneralModel<Scalar>, AllocatedActuation<Scalar, N>>;
 
 /// Law (ThrusterIsmc, Pid or DualLoopPid) in front of N thrusters with a K-point thrust
-/// curve. Built as Controller's: (params, setup, event_triggered, law arguments after
-/// params).
-template <class Law, int N, int K>
-using ThrusterController = Controller<Law, ThrusterOutput<typename Law::Scalar, N, K>>;
+/// curve, its gates compiling the trigger rules `Rules` (every rule by default). Built as
+/// Controller's: (params, setup, event_triggered, law arguments after params).
+template <class Law, int N, int K, TriggerRuleSet Rules = kAllTriggerRules>
+using ThrusterController = Controller<Law, ThrusterOutput<typename Law::Scalar, N, K, Rules>>;
 
 /// The EDLISMC (or, event_triggered false, DLISMC) of a thruster vehicle: ThrusterIsmc on
 /// the controller's general model `model`, with the setup's allocation in its actuation.
-template <class Scalar, int N, int K>
-inline ThrusterController<ThrusterIsmc<Scalar, N>, N, K> makeThrusterIsmc(
+template <class Scalar, int N, int K, TriggerRuleSet Rules = kAllTriggerRules>
+inline ThrusterController<ThrusterIsmc<Scalar, N>, N, K, Rules> makeThrusterIsmc(
     const ControllerParams<Scalar>& params, const GeneralVehicleParams<Scalar>& model,
     const ThrusterSetup<Scalar, N, K>& setup, bool event_triggered) {
-  return ThrusterController<ThrusterIsmc<Scalar, N>, N, K>(
+  return ThrusterController<ThrusterIsmc<Scalar, N>, N, K, Rules>(
       params, setup, event_triggered, GeneralModel<Scalar>(model),
       AllocatedActuation<Scalar, N>(setup.allocator(), params.tau_max, setup.allocation));
 }

@@ -40,7 +40,7 @@ struct ThrusterStatus {
 /// setThrusterHealth() tells the output of a thruster fault (Allocator::setHealth): the
 /// allocation redistributes over the thrusters that remain, and a dead thruster (fraction 0)
 /// holds 0 and is sent no further command (its commands stop counting).
-template <class Scalar_, int N_, int K_>
+template <class Scalar_, int N_, int K_, TriggerRuleSet Rules = kAllTriggerRules>
 class ThrusterOutput {
  public:
   using Scalar = Scalar_;
@@ -50,6 +50,8 @@ class ThrusterOutput {
   using Setup = ThrusterSetup<Scalar, N, K_>;
   using Command = VecN;
   using Status = ThrusterStatus<Scalar, N>;
+  using Gate = EventTriggerGate<Scalar, N, Rules>;
+  static constexpr TriggerRuleSet kTriggerRules = Rules;
 
   /// setup assumed validated (its allocator ok()).
   ThrusterOutput(const ControllerParams<Scalar>& params, const Setup& setup, bool event_triggered)
@@ -59,10 +61,10 @@ class ThrusterOutput {
         method_(setup.allocation),
         mode_(setup.trigger),
         event_triggered_(event_triggered),
-        thruster_gate_(makeGate<Scalar, N>(params.trigger, event_triggered,
-                                           VecN::Constant(setup.sigma), VecN::Constant(setup.xi),
-                                           Scalar(0))),
-        dof_gate_(makeDofGate(params, event_triggered)) {
+        thruster_gate_(makeGate<Scalar, N, Rules>(params.trigger, event_triggered,
+                                                  VecN::Constant(setup.sigma),
+                                                  VecN::Constant(setup.xi), Scalar(0))),
+        dof_gate_(makeDofGate<Scalar, Rules>(params, event_triggered)) {
     reset();
   }
 
@@ -157,8 +159,8 @@ class ThrusterOutput {
   SaturationMethod method_;
   ThrusterTrigger mode_;
   bool event_triggered_;
-  EventTriggerGate<Scalar, N> thruster_gate_;
-  EventTriggerGate<Scalar, 6> dof_gate_;
+  Gate thruster_gate_;
+  EventTriggerGate<Scalar, 6, Rules> dof_gate_;
   Status status_{};
   std::array<bool, N> failed_{};
   bool first_ = true;

@@ -83,12 +83,21 @@ inline void recordEvent(EventTriggerStatus<Scalar, N>& s, std::size_t k, Scalar 
 /// A sample with a non-finite tau or a time not after the previous update() changes
 /// nothing: no event, the held value stays, the status is unchanged except triggered (all
 /// false). Fixed size, no heap.
-template <class Scalar_, int N>
+///
+/// `Rules` (trigger_policy.hpp) is the set of rules the gate compiles: a policy outside it
+/// is applied as the static rule, and Controller::validate() refuses it, naming
+/// trigger.policy.kind. The default, every rule, is what host code uses; a firmware image
+/// names its rule (kTriggerRules<TriggerPolicy::kFiltered>) and links no other.
+template <class Scalar_, int N, TriggerRuleSet Rules = kAllTriggerRules>
 class EventTriggerGate {
  public:
   using Scalar = Scalar_;
   using VecN = Eigen::Matrix<Scalar, N, 1>;
   using Status = EventTriggerStatus<Scalar, N>;
+  static constexpr TriggerRuleSet kRules = Rules;
+
+  /// Whether the gate compiles the rule p (the static rule always).
+  static constexpr bool carries(TriggerPolicy p) { return hasTriggerRule(Rules, p); }
 
   /// sigma_i in [0, 1) [-], xi_i >= 0 [units of tau], min_interval >= 0 [s], the policy as
   /// validated by validate(ControllerParams) (assumed valid), limit > 0 the actuator limit
@@ -138,7 +147,7 @@ class EventTriggerGate {
       const auto k = static_cast<std::size_t>(i);
       // The value the rule compares, and sends on an event.
       Scalar value = tau(i);
-      if (policy_.kind == TriggerPolicy::kFiltered) {
+      if (isPolicy<TriggerPolicy::kFiltered>()) {
         const Scalar tc = policy_.filter_time_constant;
         filtered_(i) = (first_ || !(tc > Scalar(0)))
                            ? tau(i)
@@ -154,10 +163,10 @@ class EventTriggerGate {
         const bool spaced = since + slack >= min_interval_;
         const Scalar threshold = sigma_(i) * abs(value) + xi_(i);
         const Scalar error = abs(held_(i) - value);
-        bool rule = policy_.kind == TriggerPolicy::kDynamic
+        bool rule = isPolicy<TriggerPolicy::kDynamic>()
                         ? dynamic_(i) + policy_.theta * (threshold - error) <= Scalar(0)
                         : error >= threshold;
-        if (policy_.kind == TriggerPolicy::kConfirmed) {
+        if (isPolicy<TriggerPolicy::kConfirmed>()) {
           // Count the samples in a row at which the static rule holds with one sign.
           const Scalar sign = value >= held_(i) ? Scalar(1) : Scalar(-1);
           streak_(i) =
@@ -176,7 +185,7 @@ class EventTriggerGate {
         held_(i) = value;
         streak_(i) = Scalar(0);
       }
-      if (policy_.kind == TriggerPolicy::kDynamic && dt > Scalar(0)) {
+      if (isPolicy<TriggerPolicy::kDynamic>() && dt > Scalar(0)) {
         // d eta/dt = -lambda eta + g over the period, implicit Euler (stable for any dt, the
         // steady state g / lambda exact, no exp), g at its value after the decision.
         const Scalar margin = sigma_(i) * abs(value) + xi_(i) - abs(held_(i) - value);
@@ -202,6 +211,16 @@ class EventTriggerGate {
   const VecN& dynamicVariable() const { return dynamic_; }
 
  private:
+  /// The gate applies rule P: P is the policy's and compiled in (a constant false for the
+  /// rules outside Rules, so their code is not emitted).
+  template <TriggerPolicy P>
+  bool isPolicy() const {
+    if constexpr (carries(P))
+      return policy_.kind == P;
+    else
+      return false;
+  }
+
   VecN sigma_;
   VecN xi_;
   Scalar min_interval_;

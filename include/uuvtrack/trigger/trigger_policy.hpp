@@ -28,6 +28,24 @@ enum class TriggerPolicy : unsigned char {
   kConfirmed = 3,
 };
 
+/// A set of trigger rules fixed at compile time, one bit per TriggerPolicy. A gate compiles
+/// only the rules of its set (EventTriggerGate's `Rules`), so a firmware image links only the
+/// rule it runs. The static rule is in every set: the time-triggered gate uses it.
+using TriggerRuleSet = unsigned;
+constexpr TriggerRuleSet triggerRuleBit(TriggerPolicy p) {
+  return TriggerRuleSet(1) << static_cast<unsigned>(p);
+}
+/// The set of the rules P..., the static rule included: kTriggerRules<TriggerPolicy::kFiltered>.
+template <TriggerPolicy... P>
+inline constexpr TriggerRuleSet kTriggerRules = (triggerRuleBit(TriggerPolicy::kStatic) | ... |
+                                                 triggerRuleBit(P));
+/// Every rule: the default of every gate (the simulator, the Python module).
+inline constexpr TriggerRuleSet kAllTriggerRules =
+    kTriggerRules<TriggerPolicy::kDynamic, TriggerPolicy::kFiltered, TriggerPolicy::kConfirmed>;
+constexpr bool hasTriggerRule(TriggerRuleSet set, TriggerPolicy p) {
+  return (set & triggerRuleBit(p)) != 0;
+}
+
 inline constexpr EnumTable<TriggerPolicy, 4> kTriggerPolicyNames = {{
     {TriggerPolicy::kStatic, "static", paramDoc("the paper's rule, eq. (39)-(41)")},
     {TriggerPolicy::kDynamic, "dynamic",
