@@ -17,15 +17,18 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 
 # One folder per job (includes name the folder: "config/scenario.hpp"):
-#   config/   the scenario reader, its dump and parameter table, the claims' figures
+#   config/   the scenario reader (top level, YAML layer, section visitor, checks across
+#             fields), its dump and parameter table, the claims' figures
 #   plant/    the vehicle between samples: right-hand side, CVODE and ERK plants, current
 #   run/      one closed-loop run: the loop and its figures, the controller of a run,
 #             sensors, the feasibility check
 #   output/   what a run writes: summary.json and the CSV column table, atomically; the
 #             progress lines of long jobs
-#   studies/  Monte-Carlo
+#   studies/  Monte-Carlo: configuration, draws, the run loop, the journal, the summary
 add_library(uuvsim_core STATIC
   config/scenario.cpp
+  config/scenario_yaml.cpp
+  config/scenario_checks.cpp
   config/scenario_dump.cpp
   config/input_file.cpp
   plant/plant.cpp
@@ -37,7 +40,11 @@ add_library(uuvsim_core STATIC
   run/feasibility.cpp
   output/run_files.cpp
   output/progress.cpp
-  studies/montecarlo.cpp)
+  studies/montecarlo_config.cpp
+  studies/montecarlo_draws.cpp
+  studies/montecarlo_run.cpp
+  studies/montecarlo_journal.cpp
+  studies/montecarlo_summary.cpp)
 target_include_directories(uuvsim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(uuvsim_core
   PUBLIC uuvtrack::uuvtrack nlohmann_json::nlohmann_json Threads::Threads
