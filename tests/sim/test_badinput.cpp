@@ -4,10 +4,6 @@
 // the message on stderr, nothing written).
 #include <catch2/catch.hpp>
 
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -16,10 +12,12 @@
 #include <vector>
 
 #include "config/scenario.hpp"
+#include "uuvsim_runner.hpp"
 
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
 using Catch::Matchers::StartsWith;
+using uuvtrack_test::slurp;
 
 namespace {
 
@@ -46,18 +44,6 @@ std::vector<Row> readTable() {
     rows.push_back(r);
   }
   return rows;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-int shell(const std::string& cmd) {
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 }  // namespace
@@ -88,24 +74,20 @@ TEST_CASE("bad input: parseScenario names the file, the line and the key", "[sim
 
 TEST_CASE("bad input: uuvsim run exits 2 with the message and writes nothing",
           "[sim][badinput][cli]") {
-  const fs::path box =
-      fs::temp_directory_path() / ("uuvsim_badinput_" + std::to_string(::getpid()));
-  fs::remove_all(box);
-  fs::create_directories(box);
+  const uuvtrack_test::TempFolder box("badinput");
   for (const Row& r : readTable()) {
-    const fs::path out = box / "out";
-    const fs::path log = box / "log.txt";
+    const fs::path out = box.dir / "out";
+    const fs::path log = box.dir / "log.txt";
     fs::remove_all(out);  // each row on its own: one that wrongly writes must not hide others
     // Run from tests/badinput with a relative name, so the message starts with it.
-    const std::string cmd = "cd '" + kBadDir.string() + "' && '" + UUVSIM_EXE + "' run '" + r.file +
-                            "' --out '" + out.string() + "' > '" + log.string() + "' 2>&1";
-    const int rc = shell(cmd);
-    const std::string text = slurp(log);
+    const uuvtrack_test::UuvsimResult res = uuvtrack_test::callUuvsim(
+        kBadDir, "run '" + r.file + "' --out '" + out.string() + "'", log);
+    const int rc = res.code;
+    const std::string& text = res.output;
     INFO(r.file << " -> rc " << rc << ": " << text);
     CHECK(rc == 2);
     CHECK_THAT(text, Contains(r.file + ":" + std::to_string(r.line) + ": key '" + r.key + "': ") &&
                          Contains(r.fragment) && Contains("nothing was run"));
     CHECK_FALSE(fs::exists(out));
   }
-  fs::remove_all(box);
 }

@@ -1,48 +1,19 @@
 // The uuvsim binary: exit codes, messages, and what it leaves on disk.
 #include <catch2/catch.hpp>
 
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
+#include "uuvsim_runner.hpp"
+
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
+using uuvtrack_test::uuvsim;
 
 namespace {
-
-struct Sandbox {
-  fs::path dir;
-  explicit Sandbox(const std::string& tag)
-      : dir(fs::temp_directory_path() / ("uuvsim_cli_" + tag + "_" + std::to_string(::getpid()))) {
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  ~Sandbox() { fs::remove_all(dir); }
-  fs::path write(const std::string& name, const std::string& text) const {
-    std::ofstream(dir / name) << text;
-    return dir / name;
-  }
-};
-
-/// Runs uuvsim with `args` in `cwd`; returns the exit code, output in `log`.
-int uuvsim(const fs::path& cwd, const std::string& args, std::string& log) {
-  const fs::path out = cwd / "log.txt";
-  const std::string cmd = "cd '" + cwd.string() + "' && '" + UUVSIM_EXE + "' " + args + " > '" +
-                          out.string() + "' 2>&1";
-  const int status = std::system(cmd.c_str());
-  std::ifstream in(out);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  log = ss.str();
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
 
 const std::string kGood =
     "name: small\n"
@@ -53,7 +24,7 @@ const std::string kGood =
 }  // namespace
 
 TEST_CASE("uuvsim: a bad field fails with file, line and key and writes nothing", "[sim][cli]") {
-  Sandbox box("bad");
+  uuvtrack_test::TempFolder box("cli_bad");
   box.write("bad.yaml",
             "name: broken\n"
             "duration: 2\n"
@@ -78,7 +49,7 @@ TEST_CASE("uuvsim: a bad field fails with file, line and key and writes nothing"
 
 TEST_CASE("uuvsim: an unknown controller name is refused", "[sim][cli]") {
   // Malformed scenario files: tests/badinput/ (tests/sim/test_badinput.cpp).
-  Sandbox box("ctrl");
+  uuvtrack_test::TempFolder box("cli_ctrl");
   std::string log;
   box.write("good.yaml", kGood);
   CHECK(uuvsim(box.dir, "run good.yaml --controller lqr --out out", log) == 2);
@@ -90,7 +61,7 @@ TEST_CASE("uuvsim: a missing file, a folder and a usage error are bad input (exi
           "[sim][cli]") {
   // docs/simulator.md: 2 for bad input. A missing file used to be CLI11's ExistingFile
   // check (exit 105); it is now the reader's "FILE:1: key '(document)': ..." message.
-  Sandbox box("missing");
+  uuvtrack_test::TempFolder box("cli_missing");
   box.write("good.yaml", kGood);
   fs::create_directories(box.dir / "folder.yaml");
   std::string log;
@@ -125,7 +96,7 @@ TEST_CASE("uuvsim: a missing file, a folder and a usage error are bad input (exi
 }
 
 TEST_CASE("uuvsim: a run writes summary and CSV atomically", "[sim][cli]") {
-  Sandbox box("good");
+  uuvtrack_test::TempFolder box("cli_good");
   box.write("good.yaml", kGood);
   std::string log;
   REQUIRE(uuvsim(box.dir, "run good.yaml --controller pid,edlismc --out out", log) == 0);
@@ -157,7 +128,7 @@ TEST_CASE("uuvsim: a run writes summary and CSV atomically", "[sim][cli]") {
 
 TEST_CASE("uuvsim: run prints a claims verdict and summary.json agrees with the errors",
           "[sim][cli]") {
-  Sandbox box("claims");
+  uuvtrack_test::TempFolder box("cli_claims");
   // One claim no run can miss, one no moving run can meet: both verdicts appear.
   box.write("claims.yaml", kGood +
                                "claims: {position_m: 100, angle_rad: 0.5, "
@@ -197,7 +168,7 @@ TEST_CASE("uuvsim: run prints a claims verdict and summary.json agrees with the 
 
 TEST_CASE("uuvsim: a numerical failure keeps the CSV, marks the summary and exits non-zero",
           "[sim][cli]") {
-  Sandbox box("fail");
+  uuvtrack_test::TempFolder box("cli_fail");
   box.write("fail.yaml", kGood + "solver: {max_steps: 3}\n");  // CVODE: too much work
   std::string log;
   const int rc = uuvsim(box.dir, "run fail.yaml -c dlismc --out out", log);
@@ -222,7 +193,7 @@ TEST_CASE("uuvsim: a run killed at any moment leaves no complete-looking output"
   // 50 000 samples (about 1 s of simulation, then a 37 MB CSV), killed with SIGKILL at
   // several moments, during the simulation and during the writing. Invariant:
   // out/long/pid is absent, or it is complete (the summary parses, the CSV has every row).
-  Sandbox box("kill");
+  uuvtrack_test::TempFolder box("cli_kill");
   box.write("long.yaml",
             "name: long\nduration: 500\ncontrol_period: 0.01\n"
             "trajectory: {type: setpoint, pose: [1, 0, 0, 0, 0, 0]}\n");

@@ -4,19 +4,15 @@
 // `uuvsim validate` for a helix too fast for the drag (tests/data/helix_too_fast.yaml).
 #include <catch2/catch.hpp>
 
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "config/scenario.hpp"
 #include "run/feasibility.hpp"
+#include "uuvsim_runner.hpp"
 #include "uuvtrack/dynamics/general_model.hpp"
 #include "uuvtrack/dynamics/presets/paper_table1.hpp"
 #include "uuvtrack/kinematics/euler_zyx.hpp"
@@ -30,16 +26,11 @@ namespace {
 const fs::path kRoot = UUVTRACK_SOURCE_DIR;
 
 std::string validateLog(const fs::path& file, int& code) {
-  const fs::path log = fs::temp_directory_path() / ("uuvsim_feas_" + std::to_string(::getpid()));
-  const std::string cmd = std::string("'") + UUVSIM_EXE + "' validate '" + file.string() + "' > '" +
-                          log.string() + "' 2>&1";
-  const int status = std::system(cmd.c_str());
-  code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(log);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  fs::remove(log);
-  return ss.str();
+  const uuvtrack_test::TempFolder box("feas");
+  const uuvtrack_test::UuvsimResult r =
+      uuvtrack_test::callUuvsim(box.dir, "validate '" + file.string() + "'");
+  code = r.code;
+  return r.output;
 }
 
 }  // namespace
@@ -168,19 +159,13 @@ TEST_CASE("feasibility: uuvsim validate warns and still exits 0", "[sim][feasibi
 
 TEST_CASE("feasibility: uuvsim run warns before running, and the warning is right",
           "[sim][feasibility][cli]") {
-  const fs::path out =
-      fs::temp_directory_path() / ("uuvsim_feas_run_" + std::to_string(::getpid()));
-  const fs::path log = out.string() + ".log";
-  const std::string cmd = std::string("'") + UUVSIM_EXE + "' run '" +
-                          (kRoot / "tests" / "data" / "helix_too_fast.yaml").string() +
-                          "' --controller edlismc --out '" + out.string() + "' > '" + log.string() +
-                          "' 2>&1";
-  const int status = std::system(cmd.c_str());
-  CHECK((WIFEXITED(status) ? WEXITSTATUS(status) : -1) == 0);
-  std::ifstream in(log);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  CHECK(ss.str().find("helix_too_fast.yaml: warning: reference needs more than the available "
+  const uuvtrack_test::TempFolder box("feas_run");
+  const fs::path out = box.dir / "out";
+  const uuvtrack_test::UuvsimResult r = uuvtrack_test::callUuvsim(
+      box.dir, "run '" + (kRoot / "tests" / "data" / "helix_too_fast.yaml").string() +
+                   "' --controller edlismc --out '" + out.string() + "'");
+  CHECK(r.code == 0);
+  CHECK(r.output.find("helix_too_fast.yaml: warning: reference needs more than the available "
                       "force on tau_u") != std::string::npos);
   // The run goes on, saturated, and misses the path by metres: the warning was due.
   std::ifstream summary(out / "helix_too_fast" / "edlismc" / "summary.json");
@@ -188,8 +173,6 @@ TEST_CASE("feasibility: uuvsim run warns before running, and the warning is righ
   const nlohmann::json j = nlohmann::json::parse(summary);
   CHECK(j["status"] == "ok");
   CHECK(j["errors"]["position_m"]["final_max"].get<double>() > 1.0);
-  fs::remove_all(out);
-  fs::remove(log);
 }
 
 TEST_CASE(

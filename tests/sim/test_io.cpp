@@ -16,7 +16,6 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -28,11 +27,14 @@
 #include "config/scenario.hpp"
 #include "output/run_files.hpp"
 #include "run/run.hpp"
+#include "uuvsim_runner.hpp"
 
 using namespace uuvtrack;
 using namespace uuvtrack::sim;
 using Catch::Matchers::Contains;
 using Catch::Matchers::StartsWith;
+using uuvtrack_test::slurp;
+using uuvtrack_test::uuvsim;
 
 namespace {
 
@@ -44,31 +46,14 @@ const std::string kSmall =
     "control_period: 0.1\n"
     "trajectory: {type: setpoint, pose: [1, 0, 0, 0, 0, 0]}\n";
 
-/// A fresh folder under the temporary directory, removed at the end.
-struct Box {
-  fs::path dir;
-  explicit Box(const std::string& tag)
-      : dir(fs::temp_directory_path() / ("uuvsim_io_" + tag + "_" + std::to_string(::getpid()))) {
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  ~Box() { fs::remove_all(dir); }
-  fs::path write(const std::string& name, const std::string& text) const {
-    std::ofstream(dir / name, std::ios::binary) << text;
-    return dir / name;
-  }
+/// A test's folder (tests/support/uuvsim_runner.hpp), and FIFOs in it.
+struct Box : uuvtrack_test::TempFolder {
+  explicit Box(const std::string& tag) : TempFolder("io_" + tag) {}
   fs::path fifo(const std::string& name) const {
     REQUIRE(::mkfifo((dir / name).c_str(), 0600) == 0);
     return dir / name;
   }
 };
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 std::string scenarioError(const std::string& path) {
   try {
@@ -77,20 +62,6 @@ std::string scenarioError(const std::string& path) {
     return e.what();
   }
   return "(no error)";
-}
-
-int shell(const std::string& cmd) {
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-/// Runs uuvsim with `args` in `cwd`; returns the exit code, the output in `log`.
-int uuvsim(const fs::path& cwd, const std::string& args, std::string& log) {
-  const fs::path out = cwd / "log.txt";
-  const int rc = shell("cd '" + cwd.string() + "' && '" + UUVSIM_EXE + "' " + args + " > '" +
-                       out.string() + "' 2>&1");
-  log = slurp(out);
-  return rc;
 }
 
 bool isFifo(const fs::path& p) {
@@ -241,10 +212,11 @@ TEST_CASE("bounded reads: uuvsim refuses devices and FIFOs with exit 2, promptly
   CHECK(uuvsim(box.dir, "validate zero.yaml", log) == 2);
   CHECK_THAT(log, Contains("zero.yaml:5: key 'vehicle_file': cannot open the vehicle file "
                            "/dev/zero: not a regular file (a character device)"));
-  CHECK(shell("cd '" + box.dir.string() + "' && (" + cap + "'" + UUVSIM_EXE +
-              "' run /dev/urandom --out out) > log.txt 2>&1") == 2);
-  CHECK_THAT(slurp(box.dir / "log.txt"), Contains("/dev/urandom:1: key '(document)': cannot open "
-                                                  "the file: not a regular file"));
+  const uuvtrack_test::UuvsimResult urandom =
+      uuvtrack_test::callUuvsim(box.dir, "run /dev/urandom --out out", {}, cap);
+  CHECK(urandom.code == 2);
+  CHECK_THAT(urandom.output, Contains("/dev/urandom:1: key '(document)': cannot open "
+                                      "the file: not a regular file"));
   CHECK(uuvsim(box.dir, "merge fifo.json /dev/zero --out merged.json", log) == 2);
   CHECK_THAT(log, Contains("fifo.json: cannot open the file: not a regular file (a FIFO)"));
   CHECK_FALSE(fs::exists(box.dir / "out"));
