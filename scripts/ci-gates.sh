@@ -73,10 +73,11 @@ gate_fuzz() {
   local dir=build/fuzz
   rm -rf "$dir/artifacts"
   mkdir -p "$dir/corpus" "$dir/artifacts"
-  # yaml-cpp comes from Debian uninstrumented: coverage guidance comes from src/config/scenario.cpp.
+  # yaml-cpp comes from Debian uninstrumented: coverage guidance comes from the reader's files.
   "$clangxx" -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all \
     -I include -I src -isystem /usr/include/eigen3 \
-    tests/fuzz/fuzz_scenario.cpp src/config/scenario.cpp src/config/input_file.cpp -lyaml-cpp \
+    tests/fuzz/fuzz_scenario.cpp src/config/scenario.cpp src/config/scenario_yaml.cpp \
+    src/config/scenario_checks.cpp src/config/input_file.cpp -lyaml-cpp \
     -o "$dir/fuzz_scenario" || return 1
   # Seeds: the scenario files, the bad inputs and tests/fuzz/corpus/; new inputs go to
   # the scratch corpus only. Any crash is written to build/fuzz/artifacts/.
