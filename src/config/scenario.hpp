@@ -261,8 +261,9 @@ inline constexpr EnumTable<FaultKind, 3> kFaultKindNames = {{
 /// One thruster fault of a scenario (`faults:`, vehicles with thrusters only): from time
 /// `from` on, thruster `thruster` (1-based, as the vehicle's list) is dead, stuck or gives a
 /// fraction of its thrust at the plant. With `told` the controller is told at `from`
-/// (Controller::setThrusterHealth): dead and stuck take the thruster out of the allocation
-/// (a stuck thruster's thrust is then a disturbance), fraction scales its column of B.
+/// (Controller::setThrusterHealth): dead and stuck take the thruster out of the allocation,
+/// a stuck one reported with the thrust it holds, which the allocation feeds forward
+/// (Controller::setThrusterStuck); fraction scales its column of B.
 struct ThrusterFault {
   using Scalar = double;
   long thruster = 0;  ///< 1-based index into thrusters.list (required)

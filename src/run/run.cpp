@@ -153,7 +153,10 @@ void applyFaults(const Scenario& sc, double t, double T, PlantThrusters& thruste
     a.applied = t;
     a.stuck_thrust = thrusters.fail(i, f.kind, f.fraction);
     if (!f.told) continue;
-    a.full_rank = ctrl.setThrusterHealth(i, f.health());
+    // A stuck thruster is reported with the thrust it holds (as its ESC's telemetry would):
+    // the controller feeds its force forward (Allocator::setStuck).
+    a.full_rank = f.kind == FaultKind::kStuck ? ctrl.setThrusterStuck(i, a.stuck_thrust)
+                                              : ctrl.setThrusterHealth(i, f.health());
     if (!a.full_rank)
       res.warnings.push_back(
           "thruster " + std::to_string(f.thruster) + " failed (" +

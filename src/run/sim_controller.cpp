@@ -72,6 +72,7 @@ class ThrusterVehicleController final : public SimController {
   bool setThrusterHealth(int i, double fraction) override {
     return c_.setThrusterHealth(i, fraction);
   }
+  bool setThrusterStuck(int i, double thrust) override { return c_.setThrusterStuck(i, thrust); }
 
  private:
   Built c_;

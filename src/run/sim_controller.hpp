@@ -37,6 +37,9 @@ class SimController {
   /// (0-based) gives `fraction` of its thrust. Returns whether the thrusters in service
   /// still produce every actuated DoF (true without thrusters: nothing to tell).
   virtual bool setThrusterHealth(int /*i*/, double /*fraction*/) { return true; }
+  /// A stuck thruster the controller is told of, with the thrust it holds [N]
+  /// (Controller::setThrusterStuck); the default ignores it, as setThrusterHealth's.
+  virtual bool setThrusterStuck(int /*i*/, double /*thrust*/) { return true; }
 };
 
 /// The controller runScenario() uses for `kind` on this scenario's vehicle.

@@ -3,6 +3,7 @@
 // request is redistributed over the thrusters that remain; a fraction scales its column; the
 // law's allocation and the output's change together; a dead thruster is sent nothing more.
 #include <cmath>
+#include <limits>
 #include <type_traits>
 
 #include <catch2/catch.hpp>
@@ -170,4 +171,76 @@ TEMPLATE_TEST_CASE(
   CHECK(pid.setThrusterHealth(0, S(0.25)));
   CHECK(pid.output().allocator().health()(0) == S(0.25));
   CHECK_FALSE(pid.output().failed(0));
+}
+
+TEMPLATE_TEST_CASE("Allocator: a stuck thruster's known thrust is fed forward",
+                   "[allocation][faults]", float, double) {
+  // Thruster 5 (vertical) holds 20 N whatever it is sent. Told it is stuck at 20 N, the
+  // allocation gives it nothing and the others the rest of the request: the force the
+  // thrusters really give (B_healthy u + b_5 20 N) is the request. Told it is dead, the
+  // allocation ignores its 20 N, which the vehicle then receives as a disturbance.
+  using S = TestType;
+  const auto setup = heavySetup<S>();
+  Allocator<S, 8> stuck = setup.allocator();
+  Allocator<S, 8> dead = setup.allocator();
+  const S held(20);
+  REQUIRE(stuck.setStuck(4, held));
+  REQUIRE(dead.setHealth(4, S(0)));
+  const Vector6<S> b5 = setup.matrix().col(4);
+  Vector6<S> tau;
+  tau << S(15), S(-8), S(10), S(1), S(0.5), S(-2);
+  for (const SaturationMethod m :
+       {SaturationMethod::kNone, SaturationMethod::kScale, SaturationMethod::kRedistribute}) {
+    const auto a = stuck.allocate(tau, m);
+    const auto d = dead.allocate(tau, m);
+    CHECK(a.u(4) == S(0));
+    CHECK_FALSE(a.saturated);
+    const Vector6<S> real_stuck = dead.force(a.u) + b5 * held;
+    const Vector6<S> real_dead = dead.force(d.u) + b5 * held;
+    CHECK(relMiss(real_stuck, tau) < tol<S>());
+    CHECK(relMiss(a.achieved, tau) < tol<S>());  // achieved includes the stuck thrust
+    CHECK(relMiss(real_dead, tau) > 0.5);
+  }
+  CHECK(stuck.stuckThrust()(4) == held);
+  // force() of any command includes the held thrust.
+  const Eigen::Matrix<S, 8, 1> zero = Eigen::Matrix<S, 8, 1>::Zero();
+  CHECK(relMiss(stuck.force(zero), Vector6<S>(b5 * held)) < tol<S>());
+  // Back in service, nothing is fed forward any more.
+  stuck.setHealth(4, S(1));
+  CHECK(stuck.stuckThrust().isZero());
+  CHECK(stuck.force(zero).norm() == S(0));
+  // A non-finite thrust or an index outside the thrusters changes nothing.
+  Allocator<S, 8> same = setup.allocator();
+  same.setStuck(4, std::numeric_limits<S>::quiet_NaN());
+  same.setStuck(8, held);
+  CHECK(same.health().minCoeff() == S(1));
+  CHECK(same.stuckThrust().isZero());
+}
+
+TEMPLATE_TEST_CASE("Controller: a stuck thruster is sent nothing, its force is in tau_sent",
+                   "[control][faults]", float, double) {
+  using S = TestType;
+  const auto setup = heavySetup<S>();
+  ControllerParams<S> p = defaultControllerParams<S>(ControllerKind::kDlismc);
+  auto c = makeThrusterIsmc(p, bluerov2HeavyWu2018<S>(), setup, false);
+  const Vector6<S> eta = Vector6<S>::Zero(), nu = Vector6<S>::Zero();
+  Reference<S> ref;
+  ref.eta_d << S(0.5), S(0), S(0.2), S(0), S(0), S(0.1);
+  c.update(S(0), eta, nu, ref);
+  const S held(12);
+  REQUIRE(c.setThrusterStuck(4, held));
+  for (int k = 1; k < 5; ++k) {
+    c.update(S(0.1) * S(k), eta, nu, ref);
+    const auto& out = c.outputStatus();
+    CHECK(out.u_sent(4) == S(0));
+    CHECK_FALSE(out.sent[4]);
+    // tau_sent is what the thrusters give: the others' commands plus the stuck 12 N.
+    const auto& alloc = c.output().allocator();
+    Eigen::Matrix<S, 8, 1> u = out.u_sent;
+    const Vector6<S> b5 = setup.matrix().col(4);
+    const Vector6<S> given = alloc.effectiveB() * u + b5 * held;
+    CHECK(relMiss(out.tau_sent, given) < tol<S>());
+    // The law's allocation was told too: its achieved force includes the stuck thrust.
+    CHECK(c.law().speed().actuation().allocator().stuckThrust()(4) == held);
+  }
 }

@@ -41,6 +41,12 @@
 /// produce every actuated DoF (conditioning() below kMinAllocationConditioning), fullRank()
 /// is false and P is the damped least-squares inverse (lambda = kDegradedDamping trace / 6):
 /// the DoFs they reach are produced, the others are not.
+///
+/// A stuck thruster (setStuck, a thruster that holds a thrust it is no longer commanded,
+/// with that thrust known, e.g. from its ESC's telemetry) is taken out as a dead one, and
+/// its thrust b_i u_stuck becomes a feed-forward: allocate() distributes tau - B u_stuck
+/// over the thrusters that remain and force() and `achieved` include B u_stuck. With kScale
+/// the scaling keeps the direction of that remainder.
 #include <array>
 #include <cmath>
 
@@ -130,6 +136,7 @@ class Allocator {
     if (!(fraction > Scalar(0))) fraction = Scalar(0);  // NaN too
     if (fraction > Scalar(1)) fraction = Scalar(1);
     health_(i) = fraction;
+    setStuckThrust(i, Scalar(0));
     full_rank_ = weightedPinv(Scalar(0), winv_, P_, &conditioning_) &&
                  conditioning_ >= kMinAllocationConditioning<Scalar>;
     if (!full_rank_) {
@@ -138,6 +145,18 @@ class Allocator {
     }
     return full_rank_;
   }
+  /// Thruster i holds `thrust` [N] whatever it is commanded (file comment): out of the
+  /// allocation as a dead thruster, its force a feed-forward. Returns fullRank(). i outside
+  /// 0..N-1, or a non-finite thrust, changes nothing.
+  bool setStuck(int i, Scalar thrust) {
+    using std::isfinite;
+    if (i < 0 || i >= N || !isfinite(thrust)) return full_rank_;
+    setHealth(i, Scalar(0));
+    setStuckThrust(i, thrust);
+    return full_rank_;
+  }
+  /// The thrust each stuck thruster holds (0 for the others) [N].
+  const VecN& stuckThrust() const { return stuck_; }
   /// Every thruster back to full health (the allocator as built).
   void resetHealth() {
     for (int i = 0; i < N; ++i) setHealth(i, Scalar(1));
@@ -148,8 +167,12 @@ class Allocator {
   bool fullRank() const { return full_rank_; }
   /// The effective B with health: column i scaled by health()(i).
   MatB effectiveB() const { return B_ * health_.asDiagonal(); }
-  /// The force the thrusts u give with the thrusters' health, B diag(health) u [N, N m].
-  Vec6 force(const VecN& u) const { return B_ * health_.cwiseProduct(u); }
+  /// The force the thrusts u give with the thrusters' health, B diag(health) u, plus the
+  /// stuck thrusters' B u_stuck [N, N m].
+  Vec6 force(const VecN& u) const {
+    const Vec6 f = B_ * health_.cwiseProduct(u);
+    return stuck_any_ ? Vec6(f + stuck_force_) : f;
+  }
   /// 1 / (|A|_F |A^-1|_F) of A = B_a W^-1 B_a^T: at most the ratio of its smallest to its
   /// largest eigenvalue and at least a sixth of it (0 when A is singular). Its square root
   /// estimates the ratio of the smallest to the largest singular value of W^-1/2 B_a.
@@ -198,7 +221,7 @@ class Allocator {
   /// redistribution code (firmware that fixes the method at compile time links only this).
   Result allocateScaled(const Vec6& tau, bool scale = true) const {
     Result r;
-    const VecN u0 = P_ * tau;
+    const VecN u0 = P_ * (stuck_any_ ? Vec6(tau - stuck_force_) : tau);
     r.saturated = !withinLimits(u0);
     if (!r.saturated || !scale) {
       r.u = u0;
@@ -218,8 +241,8 @@ class Allocator {
     Result r = allocateScaled(tau, method != SaturationMethod::kNone);
     if (!r.saturated || method != SaturationMethod::kRedistribute) return r;
 
-    // Redistributed pseudo-inverse.
-    const VecN u0 = P_ * tau;  // as in allocateScaled()
+    // Redistributed pseudo-inverse (force() below includes the stuck thrusters' force).
+    const VecN u0 = P_ * (stuck_any_ ? Vec6(tau - stuck_force_) : tau);  // as in allocateScaled()
     std::array<bool, N> fixed{};
     VecN u = u0;
     int rounds = 0;
@@ -270,6 +293,12 @@ class Allocator {
   }
 
  private:
+  void setStuckThrust(int i, Scalar thrust) {
+    stuck_(i) = thrust;
+    stuck_any_ = !stuck_.isZero(Scalar(0));
+    stuck_force_ = B_ * stuck_;
+  }
+
   /// P = Winv B_a^T (B_a Winv B_a^T + lambda I)^-1, lambda = rel * trace / 6 (rel = 0:
   /// exact), the passive rows of B zeroed and their diagonal entries padded (file comment).
   /// Out of line: its temporaries stay off the callers' stack frames (firmware stack budget).
@@ -304,6 +333,9 @@ class Allocator {
 
   MatB B_;
   VecN winv_, fwd_, rev_, health_;
+  VecN stuck_ = VecN::Zero();        ///< thrust held by each stuck thruster [N]
+  Vec6 stuck_force_ = Vec6::Zero();  ///< B stuck_ [N, N m]
+  bool stuck_any_ = false;
   Vec6 sel_;
   MatP P_;
   Scalar conditioning_ = Scalar(0);

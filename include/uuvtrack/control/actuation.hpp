@@ -92,6 +92,9 @@ class AllocatedActuation {
   /// Thruster i gives `fraction` of its commanded thrust (Allocator::setHealth); returns
   /// whether the thrusters in service still produce every actuated DoF.
   bool setThrusterHealth(int i, Scalar fraction) { return alloc_.setHealth(i, fraction); }
+  /// Thruster i holds `thrust` [N] (Allocator::setStuck); returns whether the rest produce
+  /// every actuated DoF.
+  bool setThrusterStuck(int i, Scalar thrust) { return alloc_.setStuck(i, thrust); }
 
   const Alloc& allocator() const { return alloc_; }
   /// The allocation of the latest apply(): thrusts u, achieved B u, scale, flags.

@@ -35,6 +35,13 @@ template <class T, class S>
 struct HasThrusterHealth<
     T, S, std::void_t<decltype(std::declval<T&>().setThrusterHealth(0, std::declval<S>()))>>
     : std::true_type {};
+/// T has setThrusterStuck(int, S).
+template <class T, class S, class = void>
+struct HasThrusterStuck : std::false_type {};
+template <class T, class S>
+struct HasThrusterStuck<
+    T, S, std::void_t<decltype(std::declval<T&>().setThrusterStuck(0, std::declval<S>()))>>
+    : std::true_type {};
 }  // namespace detail
 
 /// Law behind Output. One control period is update(): the law's sample guard (ControllerBase)
@@ -115,6 +122,17 @@ class Controller {
     if constexpr (detail::HasThrusterHealth<Law, Scalar>::value)
       law_.setThrusterHealth(i, fraction);
     return output_.setThrusterHealth(i, fraction);
+  }
+
+  /// A stuck thruster the controller is told of, with the thrust it holds [N] (its ESC's
+  /// telemetry, say): out of service as a dead one, and its force a feed-forward of the
+  /// allocation (Allocator::setStuck), in the output and in the law's actuation alike.
+  /// Returns as setThrusterHealth(). Only for a ThrusterOutput.
+  template <class O = Output>
+  auto setThrusterStuck(int i, Scalar thrust)
+      -> decltype(std::declval<O&>().setThrusterStuck(i, thrust)) {
+    if constexpr (detail::HasThrusterStuck<Law, Scalar>::value) law_.setThrusterStuck(i, thrust);
+    return output_.setThrusterStuck(i, thrust);
   }
 
   const ControllerStatus<Scalar>& status() const { return law_.status(); }

@@ -64,6 +64,12 @@ class DualLoopIsmc : public ControllerBase<DualLoopIsmc<Scalar_, ModelT, Actuati
       -> decltype(std::declval<A&>().setThrusterHealth(i, fraction)) {
     return speed_.actuation().setThrusterHealth(i, fraction);
   }
+  /// Thruster i holds `thrust` [N] (Allocator::setStuck), as setThrusterHealth().
+  template <class A = ActuationT>
+  auto setThrusterStuck(int i, Scalar thrust)
+      -> decltype(std::declval<A&>().setThrusterStuck(i, thrust)) {
+    return speed_.actuation().setThrusterStuck(i, thrust);
+  }
 
  private:
   // reset(): h_0 = -alpha1 e_0 in both loops at the next sample, S_0 = 0.

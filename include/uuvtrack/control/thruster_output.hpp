@@ -89,7 +89,16 @@ class ThrusterOutput {
     failed_[static_cast<std::size_t>(i)] = alloc_.health()(i) == Scalar(0);
     return full;
   }
-  /// Thruster i is dead as far as this output was told (never sent a command).
+  /// Thruster i (0..count-1) holds `thrust` [N] whatever it is sent (Allocator::setStuck):
+  /// it is sent no further command, and the others are allocated what remains of the
+  /// request after its force. Returns whether they produce every actuated DoF.
+  bool setThrusterStuck(int i, Scalar thrust) {
+    if (i < 0 || i >= count_) return alloc_.fullRank();
+    const bool full = alloc_.setStuck(i, thrust);
+    failed_[static_cast<std::size_t>(i)] = alloc_.health()(i) == Scalar(0);
+    return full;
+  }
+  /// Thruster i is dead (or stuck) as far as this output was told (never sent a command).
   bool failed(int i) const { return failed_[static_cast<std::size_t>(i)]; }
 
   /// A rejected sample: no thruster receives a command.
@@ -132,7 +141,7 @@ class ThrusterOutput {
       if (status_.sent[static_cast<std::size_t>(i)])
         ++status_.commands[static_cast<std::size_t>(i)];
     status_.u_sent = next;
-    const Vec6 tau_sent = alloc_.force(next);  // B u with the thrusters' health
+    const Vec6 tau_sent = alloc_.force(next);  // B u with the health, stuck thrusters' force
     for (int j = 0; j < 6; ++j)
       triggered[static_cast<std::size_t>(j)] = first_ || tau_sent(j) != status_.tau_sent(j);
     status_.tau_sent = tau_sent;
