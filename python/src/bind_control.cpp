@@ -1,5 +1,6 @@
 // uuvtrack.Controller: the run-time choice of kind, sim::KindController<double> (src/), with its
-// parameters as a dict.
+// parameters as a dict; for a dict that carries a general vehicle the simulator's controller of
+// that vehicle (sim::makeController, scenario_controller.hpp).
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -14,6 +15,7 @@
 #include "config/scenario.hpp"
 #include "params.hpp"
 #include "run/kind_controller.hpp"
+#include "scenario_controller.hpp"
 
 namespace uuvtrack::python {
 
@@ -83,18 +85,23 @@ py::dict controllerParamsToDict(const ControllerParams<double>& p) {
 
 namespace {
 
-/// sim::KindController<double> (the kind chosen at run time) and the parameters it was built
-/// from.
+/// The controller of a parameter dict: sim::KindController<double> (the kind chosen at run
+/// time) on the paper's model, or, for a dict that carries a general vehicle, the
+/// simulator's controller of that vehicle (PyScenarioController: sim::makeController, as
+/// sim.run and sim.Controller build it).
 class PyController {
  public:
-  explicit PyController(const ControllerParams<double>& p) : ctrl_(p) {}
+  explicit PyController(const ControllerParams<double>& p)
+      : paper_(std::make_unique<sim::KindController<double>>(p)) {}
+  PyController(sim::Scenario sc, ControllerKind kind)
+      : general_(std::make_unique<PyScenarioController>(std::move(sc), kind, "Controller")) {}
 
   /// The law integrates over its configured period at every call, so a call must come one
   /// period after the previous one (to 1e-9 of the period): anything else is refused, not
   /// integrated with the wrong step. The first call after construction or reset() may come
   /// at any t.
   Vec6 update(double t, const Vec6& eta, const Vec6& nu, const Reference<double>& ref) {
-    const double T = ctrl_.params().period;
+    const double T = params().period;
     if (has_last_ && std::abs(t - last_t_ - T) > 1e-9 * T)
       throw py::value_error("Controller.update: t = " + std::to_string(t) +
                             " is not one control period (" + std::to_string(T) +
@@ -103,17 +110,42 @@ class PyController {
                             "reset())");
     has_last_ = true;
     last_t_ = t;
-    return ctrl_.update(t, eta, nu, ref);
+    if (general_) return general_->update(t, eta, nu, ref);
+    return paper_->update(t, eta, nu, ref);
   }
   void reset() {
-    ctrl_.reset();
+    if (general_)
+      general_->reset();
+    else
+      paper_->reset();
     has_last_ = false;
   }
-  const sim::KindController<double>& get() const { return ctrl_; }
-  const ControllerParams<double>& params() const { return ctrl_.params(); }
+  py::dict status() const {
+    if (general_) return general_->status();
+    return statusDict(paper_->status(), paper_->outputStatus());
+  }
+  py::dict paramsDict() const {
+    if (general_) return scenarioControllerParams(general_->scenario(), general_->kind());
+    return controllerParamsToDict(paper_->params());
+  }
+  py::object thrusters() const { return general_ ? general_->thrusters() : py::none(); }
+  bool setThrusterHealth(const py::handle& index, const py::handle& fraction) {
+    if (!general_)
+      throw py::value_error(
+          "Controller.set_thruster_health: index: the vehicle has no thrusters (the paper's "
+          "model)");
+    return general_->setThrusterHealth(index, fraction);
+  }
+  const ControllerParams<double>& params() const {
+    return general_ ? general_->params() : paper_->params();
+  }
+  ControllerKind kind() const { return params().kind; }
+  std::string vehicleModel() const { return general_ ? "general" : "paper"; }
+  int thrusterCount() const { return general_ ? general_->thrusterCount() : 0; }
 
  private:
-  sim::KindController<double> ctrl_;
+  std::unique_ptr<sim::KindController<double>> paper_;  // one of the two
+  std::unique_ptr<PyScenarioController> general_;
   bool has_last_ = false;
   double last_t_ = 0;
 };
@@ -156,10 +188,16 @@ py::dict statusDict(const ControllerStatus<double>& s,
 
 namespace {
 
-ControllerParams<double> paramsOf(const py::object& params) {
+std::unique_ptr<PyController> controllerOf(const py::object& params) {
   if (py::isinstance<py::str>(params))
-    return defaultControllerParams<double>(kindFromName(params.cast<std::string>()));
-  return controllerParamsFromDict(params);
+    return std::make_unique<PyController>(
+        defaultControllerParams<double>(kindFromName(params.cast<std::string>())));
+  if (carriesGeneralVehicle(params)) {
+    ControllerKind kind{};
+    sim::Scenario sc = controllerScenario(params, "params", kind);
+    return std::make_unique<PyController>(std::move(sc), kind);
+  }
+  return std::make_unique<PyController>(controllerParamsFromDict(params));
 }
 
 }  // namespace
@@ -212,10 +250,7 @@ void bindControl(py::module_& m) {
       },
       "The controller kinds, in the order of the paper's tables.");
   m.def(
-      "check_params",
-      [](const py::dict& params) {
-        return controllerParamsToDict(controllerParamsFromDict(params));
-      },
+      "check_params", [](const py::dict& params) { return controllerOf(params)->paramsDict(); },
       py::arg("params"),
       "Reads and validates a parameter dict (raises ParameterError naming the key); returns "
       "it complete, every default filled in.");
@@ -224,8 +259,7 @@ void bindControl(py::module_& m) {
                            "A uuvtrack controller (EDLISMC, DLISMC, PID or DLPID) with the "
                            "event-trigger gate; parameters as a dict (default_params(kind)) "
                            "or a kind name for the defaults.")
-      .def(py::init([](const py::object& params) { return PyController(paramsOf(params)); }),
-           py::arg("params"))
+      .def(py::init(&controllerOf), py::arg("params"))
       .def(
           "update",
           [](PyController& c, const py::object& t, const py::object& eta, const py::object& nu,
@@ -243,22 +277,35 @@ void bindControl(py::module_& m) {
       .def("reset", &PyController::reset,
            "The next update() is a first sample (integrators and counters back to zero).")
       .def_property_readonly(
-          "status",
-          [](const PyController& c) {
-            return statusDict(c.get().status(), c.get().outputStatus());
-          },
+          "status", &PyController::status,
           "The latest update(): tau_computed, tau_sent, nu_d, sliding variables, trigger and "
-          "saturation flags, trigger counts and intervals.")
+          "saturation flags, trigger counts and intervals (with thrusters an event is a "
+          "change of B u_sent, as in uuvtrack.sim.Controller).")
+      .def_property_readonly("params", &PyController::paramsDict,
+                             "The parameters as a dict (every key, defaults filled in; for a "
+                             "general vehicle its vehicle_model, controller_model and "
+                             "thrusters too).")
       .def_property_readonly(
-          "params", [](const PyController& c) { return controllerParamsToDict(c.params()); },
-          "The parameters as a dict (every key, defaults filled in).")
+          "thrusters", &PyController::thrusters,
+          "u_computed, u_sent [N], tau_sent, sent, saturated, commands per thruster; None "
+          "without thrusters.")
+      .def("set_thruster_health", &PyController::setThrusterHealth, py::arg("index"),
+           py::arg("fraction"),
+           "As uuvtrack.sim.Controller.set_thruster_health: thruster `index` (0-based) now "
+           "gives `fraction` in [0, 1] of its thrust; returns whether the thrusters in "
+           "service still produce every actuated DoF. ValueError without thrusters.")
       .def_property_readonly(
-          "kind",
-          [](const PyController& c) { return std::string(controllerKindName(c.get().kind())); })
+          "kind", [](const PyController& c) { return std::string(controllerKindName(c.kind())); })
+      .def_property_readonly("vehicle_model", &PyController::vehicleModel,
+                             "'paper' (the paper's model) or 'general' (the dict's vehicle)")
       .def("__repr__", [](const PyController& c) {
         const ControllerParams<double>& p = c.params();
-        return "<uuvtrack.Controller kind='" + std::string(controllerKindName(p.kind)) +
-               "' control_period=" + fmtNumber(p.period) +
+        std::string vehicle;
+        if (c.vehicleModel() != "paper")
+          vehicle = " vehicle_model='" + c.vehicleModel() +
+                    "' thrusters=" + std::to_string(c.thrusterCount());
+        return "<uuvtrack.Controller kind='" + std::string(controllerKindName(p.kind)) + "'" +
+               vehicle + " control_period=" + fmtNumber(p.period) +
                " s thrust_limit=" + fmtNumber(p.tau_max) + " N>";
       });
 }

@@ -24,6 +24,7 @@
 #include "plant/plant.hpp"
 #include "run/run.hpp"
 #include "run/sim_controller.hpp"
+#include "scenario_controller.hpp"
 #include "studies/montecarlo.hpp"
 
 namespace uuvtrack::python {
@@ -64,17 +65,159 @@ Scenario scenarioOf(const py::object& source) {
 }
 
 /// A controller given to run(): a kind name, a parameter dict or a uuvtrack.Controller's
-/// params. Names take the scenario's parameters; the others replace that kind's entry.
+/// params. Names take the scenario's parameters; the others replace that kind's entry. A
+/// dict that carries a general vehicle replaces the controllers' model and their view of
+/// the thrusters too (the plant keeps the scenario's: same count).
 ControllerKind controllerOf(const py::object& controller, Scenario& sc) {
   if (py::isinstance<py::str>(controller))
     return kindFromName(controller.cast<std::string>(), "controller");
   py::object params = controller;
   if (py::hasattr(controller, "params") && !py::isinstance<py::dict>(controller))
     params = controller.attr("params");
+  if (carriesGeneralVehicle(params)) {
+    ControllerKind kind{};
+    const Scenario from = controllerScenario(params, "controller", kind);
+    if (sc.vehicle_model != sim::VehicleModelKind::kGeneral)
+      throw ParameterError(
+          "controller: key 'vehicle_model': the dict carries a general vehicle; the "
+          "scenario's vehicle is the paper model");
+    if (from.has_thrusters != sc.has_thrusters ||
+        (sc.has_thrusters && from.thrusters.count != sc.thrusters.count))
+      throw ParameterError("controller: key 'thrusters': the dict gives " +
+                           std::to_string(from.has_thrusters ? from.thrusters.count : 0) +
+                           " thrusters, the scenario's vehicle has " +
+                           std::to_string(sc.has_thrusters ? sc.thrusters.count : 0));
+    sc.general_controller_model = from.general_controller_model;
+    if (sc.has_thrusters) {
+      if (!sc.plant_thrusters) sc.plant_thrusters = sc.thrusters;  // the plant keeps its own
+      sc.thrusters = from.thrusters;
+      sc.thruster_model = from.thruster_model;
+    }
+    sc.controllers[static_cast<std::size_t>(kind)] = from.controller(kind);
+    return kind;
+  }
   const ControllerParams<double> p = controllerParamsFromDict(params, "controller");
   sc.controllers[static_cast<std::size_t>(p.kind)] = p;
   return p.kind;
 }
+
+/// json.dumps of a parameter dict: numpy arrays and scalars as their lists and numbers.
+std::string dictJson(const py::handle& d, const std::string& origin) {
+  const py::object dumps = py::module_::import("json").attr("dumps");
+  const py::cpp_function plain([](const py::object& o) -> py::object {
+    if (py::hasattr(o, "tolist")) return o.attr("tolist")();
+    throw py::type_error("a " + typeName(o) + " is not a number, a name or a list");
+  });
+  try {
+    return dumps(d, py::arg("indent") = 1, py::arg("default") = plain).cast<std::string>();
+  } catch (const py::error_already_set& e) {
+    throw ParameterError(origin +
+                         ": key '(params)': not readable as a scenario section: " + e.what());
+  }
+}
+
+/// A scenario reader's message "FILE:LINE: key 'K': message" for the document that
+/// controllerScenario() makes, told in the dict's own keys: "ORIGIN: key 'K2': message".
+[[noreturn]] void failAtDictKey(const sim::ScenarioError& e, const std::string& origin,
+                                const std::string& section) {
+  const std::string what = e.what();
+  const std::string mark = ": key '";
+  const std::size_t at = what.find(mark);
+  const std::size_t close = at == std::string::npos ? at : what.find('\'', at + mark.size());
+  if (close == std::string::npos) throw ParameterError(origin + ": " + what);
+  std::string key = what.substr(at + mark.size(), close - at - mark.size());
+  // `whole`: the key for `from` itself; `under`: the prefix of its members' keys.
+  auto replacePrefix = [&key](const std::string& from, const std::string& whole,
+                              const std::string& under) {
+    if (key == from) {
+      key = whole;
+      return true;
+    }
+    if (key.compare(0, from.size() + 1, from + ".") != 0) return false;
+    key = under + key.substr(from.size() + 1);
+    return true;
+  };
+  if (!replacePrefix(section, "kind", "") &&
+      !replacePrefix("general_vehicle", "controller_model", "controller_model."))
+    replacePrefix("duration", "control_period", "control_period.");
+  throw ParameterError(origin + ": key '" + key + what.substr(close));
+}
+
+}  // namespace
+
+bool carriesGeneralVehicle(const py::handle& params) {
+  if (!py::isinstance<py::dict>(params)) return false;
+  const py::dict d = py::reinterpret_borrow<py::dict>(params);
+  if (!d.contains("vehicle_model")) return false;
+  const py::object model = d["vehicle_model"];
+  return py::isinstance<py::str>(model) && model.cast<std::string>() == "general";
+}
+
+Scenario controllerScenario(const py::handle& params, const std::string& origin,
+                            ControllerKind& kind) {
+  const py::dict in = py::reinterpret_borrow<py::dict>(params);
+  if (!in.contains("kind"))
+    throw ParameterError(origin +
+                         ": key 'kind': required key missing (one of edlismc, "
+                         "dlismc, pid, dlpid)");
+  const py::object kind_item = in["kind"];
+  if (!py::isinstance<py::str>(kind_item))
+    throw ParameterError(origin + ": key 'kind': expected a name (a string)");
+  kind = kindFromName(kind_item.cast<std::string>());
+  if (!in.contains("controller_model"))
+    throw ParameterError(origin +
+                         ": key 'controller_model': required key missing (the vehicle's "
+                         "general model, with vehicle_model general)");
+  // A scenario document around the dict: its vehicle as the simulated and the controllers'
+  // one, a one-sample run on a set point, and its other keys as controllers.<kind>.
+  const std::string section = std::string("controllers.") + controllerKindName(kind);
+  py::dict doc, controller, controllers, trajectory;
+  doc["name"] = "controller_params";
+  trajectory["type"] = "setpoint";
+  trajectory["pose"] = py::list(py::make_tuple(0, 0, 0, 0, 0, 0));
+  for (const auto& item : in) {
+    const std::string key = py::str(item.first);
+    if (key == "kind" || key == "vehicle_model") continue;
+    if (key == "controller_model") {
+      doc["general_vehicle"] = item.second;
+    } else if (key == "thrusters" || key == "thrust_limit") {
+      doc[item.first] = item.second;
+    } else if (key == "control_period") {
+      doc["control_period"] = item.second;
+      doc["duration"] = item.second;  // one sample: any period is a whole number of them
+    } else {
+      controller[item.first] = item.second;
+    }
+  }
+  if (!doc.contains("duration")) doc["duration"] = Scenario{}.control_period;
+  doc["trajectory"] = trajectory;
+  doc["vehicle_model"] = "general";
+  controllers[py::str(controllerKindName(kind))] = controller;
+  doc["controllers"] = controllers;
+  try {
+    return sim::parseScenario(dictJson(doc, origin), origin);
+  } catch (const sim::ScenarioError& e) {
+    failAtDictKey(e, origin, section);
+  }
+}
+
+py::dict scenarioControllerParams(const Scenario& sc, ControllerKind kind) {
+  if (sc.vehicle_model != sim::VehicleModelKind::kGeneral)
+    return controllerParamsToDict(sc.controller(kind));
+  const nlohmann::ordered_json doc = sim::dumpScenarioJson(sc);
+  py::dict d;
+  d["kind"] = controllerKindName(kind);
+  d["control_period"] = fromJson(doc["control_period"]);
+  d["thrust_limit"] = fromJson(doc["thrust_limit"]);
+  d["vehicle_model"] = "general";
+  d["controller_model"] = fromJson(doc["controller_model"]);
+  if (sc.has_thrusters) d["thrusters"] = fromJson(doc["thrusters"]);
+  const py::dict own = fromJson(doc["controllers"][controllerKindName(kind)]);
+  for (const auto& item : own) d[item.first] = item.second;
+  return d;
+}
+
+namespace {
 
 /// The columns of timeseries.csv under names a program can use: the CSV header's names
 /// without their unit bracket ("sent_u[N]" -> "sent_u", unit "N"; "trig_u" -> unit "").
@@ -276,80 +419,6 @@ class PyPlant {
   std::unique_ptr<sim::ErkPlant> erk_;
 };
 
-/// The simulator's controller of a scenario (sim::makeController): the six-channel
-/// controller for the paper and general models, the thruster controller with thrusters.
-class PyScenarioController {
- public:
-  PyScenarioController(const Scenario& sc, ControllerKind kind)
-      : c_(sim::makeController(sc, kind)),
-        kind_(kind),
-        thrusters_(sc.has_thrusters ? sc.thrusters.count : 0) {}
-  Vec6 update(double t, const Vec6& eta, const Vec6& nu, const Reference<double>& ref) {
-    Vec6 tau = c_->update(t, eta, nu, ref);  // not const: returned by move
-    countEvents(t, c_->status().triggered);
-    return tau;
-  }
-  /// The shape of uuvtrack.Controller.status. The per-channel events are those of
-  /// status().triggered, counted here as the gate counts its own (EventTriggerGate): the
-  /// gate's events on the paper and general models, the changes of B u_sent with thrusters
-  /// (the DoF columns trig_u .. trig_r of sim.run).
-  py::dict status() const { return statusDict(c_->status(), events_); }
-  py::object thrusters() const {
-    const sim::SimThrusterStatus* th = c_->thrusters();
-    if (!th) return py::none();
-    py::dict d;
-    const int n = thrusters_;  // the vehicle's thrusters, not the simulator's capacity
-    d["u_computed"] = std::vector<double>(th->u_computed.data(), th->u_computed.data() + n);
-    d["u_sent"] = std::vector<double>(th->u_sent.data(), th->u_sent.data() + n);
-    d["tau_sent"] = Vec6(th->tau_sent);
-    d["sent"] = std::vector<bool>(th->sent.begin(), th->sent.begin() + n);
-    d["saturated"] = std::vector<bool>(th->saturated.begin(), th->saturated.begin() + n);
-    d["commands"] = std::vector<std::uint32_t>(th->commands.begin(), th->commands.begin() + n);
-    return std::move(d);
-  }
-  /// Controller::setThrusterHealth after the argument checks (ValueError naming the
-  /// argument): index a thruster of the vehicle, fraction a finite number in [0, 1].
-  bool setThrusterHealth(const py::handle& index, const py::handle& fraction) {
-    const char* f = "sim.Controller.set_thruster_health";
-    // An integer (int, numpy integer: anything with __index__), not a bool nor a float that
-    // happens to be integral.
-    if (PyIndex_Check(index.ptr()) == 0 || PyBool_Check(index.ptr()) != 0 ||
-        py::isinstance(index, py::module_::import("numpy").attr("bool_")))
-      throw py::value_error(std::string(f) + ": index: expected an integer, got " +
-                            typeName(index));
-    const py::int_ as_int = py::reinterpret_steal<py::int_>(PyNumber_Index(index.ptr()));
-    if (!as_int) throw py::error_already_set();
-    int overflow = 0;
-    const long long i = PyLong_AsLongLongAndOverflow(as_int.ptr(), &overflow);
-    if (thrusters_ == 0)
-      throw py::value_error(std::string(f) + ": index: the scenario's vehicle has no thrusters");
-    if (overflow != 0 || i < 0 || i >= thrusters_)
-      throw py::value_error(std::string(f) + ": index: must be in [0, " +
-                            std::to_string(thrusters_ - 1) + "] (the vehicle's " +
-                            std::to_string(thrusters_) + " thrusters), got " +
-                            py::repr(index).cast<std::string>());
-    const double h = realNumber(fraction, f, "fraction");  // finite, else ValueError
-    if (h < 0.0 || h > 1.0)
-      throw py::value_error(std::string(f) + ": fraction: must be in [0, 1], got " + fmtNumber(h));
-    return c_->setThrusterHealth(static_cast<int>(i), h);
-  }
-  ControllerKind kind() const { return kind_; }
-  int thrusterCount() const { return thrusters_; }
-
- private:
-  /// The bookkeeping of EventTriggerGate::update for the events of one sample at t.
-  void countEvents(double t, const std::array<bool, 6>& triggered) {
-    events_.triggered.fill(false);
-    for (std::size_t k = 0; k < 6; ++k)
-      if (triggered[k]) recordEvent(events_, k, t);
-  }
-
-  std::unique_ptr<sim::SimController> c_;
-  ControllerKind kind_;
-  int thrusters_;
-  EventTriggerStatus<double, 6> events_{};  // zeros, as EventTriggerGate::reset leaves them
-};
-
 /// uuvtrack.sim.montecarlo's keyword arguments, read through MonteCarloConfig::describe:
 /// every member is a keyword (None: its default). A value of the wrong type raises
 /// MonteCarloConfigError naming the key, an unknown keyword TypeError; the ranges are
@@ -536,20 +605,13 @@ void bindSim(py::module_& s) {
       .def(
           "controller_params",
           [](const Scenario& sc, const std::string& kind) {
-            if (sc.vehicle_model == sim::VehicleModelKind::kGeneral)
-              py::module_::import("warnings")
-                  .attr("warn")(
-                      "controller_params: this scenario's vehicle is a general model; the "
-                      "gains suit it (sim.run takes them), but uuvtrack.Controller(params) "
-                      "runs them on the paper's vehicle model ('model'). For the controller "
-                      "of this vehicle use uuvtrack.sim.Controller(scenario, kind).",
-                      py::module_::import("builtins").attr("UserWarning"));
-            return controllerParamsToDict(sc.controller(kindFromName(kind)));
+            return scenarioControllerParams(sc, kindFromName(kind));
           },
           py::arg("kind"),
-          "The scenario's parameters of one controller, as Controller() takes them (the "
-          "paper's model; for a general vehicle it warns: uuvtrack.sim.Controller(scenario, "
-          "kind) is that vehicle's controller).")
+          "The scenario's parameters of one controller, as Controller() takes them. For "
+          "vehicle_model general the dict carries the vehicle too (vehicle_model, "
+          "controller_model and, with thrusters, thrusters, as in the scenario file), and "
+          "Controller(dict) is the simulator's controller of that vehicle.")
       .def(
           "vehicle",
           [](const Scenario& sc) {
@@ -660,8 +722,8 @@ void bindSim(py::module_& s) {
       "The controller the simulator runs on a scenario's vehicle: for a vehicle with "
       "thrusters the thruster controller (allocation, per-thruster or per-DoF gate).")
       .def(py::init([](const py::object& scenario, const std::string& kind) {
-             return std::make_unique<PyScenarioController>(scenarioOf(scenario),
-                                                           kindFromName(kind, "kind"));
+             return std::make_unique<PyScenarioController>(
+                 scenarioOf(scenario), kindFromName(kind, "kind"), "sim.Controller");
            }),
            py::arg("scenario"), py::arg("kind") = "edlismc")
       .def(

@@ -5,7 +5,6 @@ import json
 import math
 import pathlib
 import subprocess
-import warnings
 
 import numpy as np
 import pytest
@@ -378,19 +377,6 @@ def test_scenario_controller_with_thrusters_in_a_python_loop(source_dir):
     assert uuvtrack.sim.Controller(str(source_dir / "scenarios/scenario1.yaml")).thrusters is None
 
 
-def test_controller_params_of_a_general_vehicle_warns(source_dir):
-    """uuvtrack.Controller runs the paper's model: the params of a general vehicle's scenario
-    say so (a UserWarning) and name the controller that suits that vehicle."""
-    sc = uuvtrack.sim.load(str(source_dir / "scenarios/bluerov2_helix.yaml"))
-    with pytest.warns(UserWarning, match="uuvtrack.sim.Controller"):
-        params = sc.controller_params("dlismc")
-    assert params["kind"] == "dlismc"
-    paper = uuvtrack.sim.load(str(source_dir / "scenarios/scenario1.yaml"))
-    with warnings.catch_warnings():
-        warnings.simplefilter("error")
-        paper.controller_params("dlismc")  # the paper's vehicle: no warning
-
-
 def test_scenario_controller_thruster_fault(source_dir):
     """sim.Controller.set_thruster_health (Controller::setThrusterHealth): one dead thruster of
     the BlueROV2 Heavy (8 thrusters, 6 DoF) leaves the remaining seven producing every DoF, and
@@ -441,5 +427,5 @@ def test_scenario_controller_thruster_fault_refusals(source_dir, index, fraction
 
 def test_scenario_controller_thruster_fault_without_thrusters(source_dir):
     ctrl = uuvtrack.sim.Controller(str(source_dir / "scenarios/scenario1.yaml"))
-    with pytest.raises(ValueError, match=r"index: the scenario's vehicle has no thrusters"):
+    with pytest.raises(ValueError, match=r"index: the vehicle has no thrusters"):
         ctrl.set_thruster_health(0, 0.0)
