@@ -38,6 +38,14 @@ ControllerParams<double> controllerParamsFromDict(const py::handle& params,
   if (!kind_item) reader.fail("kind", "required key missing (one of edlismc, dlismc, pid, dlpid)");
   if (!py::isinstance<py::str>(kind_item)) reader.fail("kind", "expected a name (a string)");
   const ControllerKind kind = kindFromName(kind_item.cast<std::string>());
+  // The paper's model; a dict of the general model is built elsewhere (controllerOf).
+  if (const py::handle model = reader.take("vehicle_model")) {
+    const std::string name = py::isinstance<py::str>(model) ? model.cast<std::string>() : "";
+    if (name == "general")
+      reader.fail("vehicle_model", "a general vehicle's dict is not taken here");
+    if (name != "paper")
+      reader.fail("vehicle_model", "'" + name + "' is not one of: paper, general");
+  }
   ControllerParams<double> p = defaultControllerParams<double>(kind);
   // A named starting point before the section's own keys, as in scenario files.
   if (const py::handle preset = reader.take("preset")) {

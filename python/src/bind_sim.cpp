@@ -497,10 +497,14 @@ class MonteCarloKwargs {
     for (const auto& item : kwargs_) {
       const std::string k = py::str(item.first);
       if (std::find(names_.begin(), names_.end(), k) != names_.end()) continue;
-      std::string all;
-      for (const std::string& n : names_) all += (all.empty() ? "" : ", ") + n;
-      throw py::type_error("montecarlo() got an unexpected keyword argument '" + k +
-                           "' (the options: " + all + ", jobs)");
+      std::string message = "montecarlo() got an unexpected keyword argument '" + k;
+      message += "' (the options: ";
+      for (const std::string& n : names_) {
+        message += n;
+        message += ", ";
+      }
+      message += "jobs)";
+      throw py::type_error(message);
     }
   }
 

@@ -217,6 +217,12 @@ def test_paper_dicts_are_unchanged(source_dir):
                          "thrust_limit=200 N>"
     with pytest.raises(ValueError, match="no thrusters"):
         ctrl.set_thruster_health(0, 0.0)
+    # vehicle_model "paper" may be said; another name is refused at that key.
+    said = uuvtrack.Controller(dict(p, vehicle_model="paper"))
+    assert said.params == ctrl.params
+    with pytest.raises(uuvtrack.ParameterError,
+                       match=r"^params: key 'vehicle_model': 'fossen' is not one of"):
+        uuvtrack.Controller(dict(p, vehicle_model="fossen"))
 
 
 def test_estimator_run_equals_uuvsim_run(source_dir, uuvsim, tmp_path):
