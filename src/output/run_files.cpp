@@ -156,6 +156,9 @@ void checkRunFolder(const fs::path& dir) {
       throw OutputPathError(dir.string() + " holds '" + name +
                             "', which uuvsim does not write; not replacing the folder");
   }
+  // Gone meanwhile: another writer moved it aside under the folder's lock (the check before
+  // the lock races with that writer's two renames; the check under the lock decides).
+  if (ec == std::errc::no_such_file_or_directory) return;
   if (ec) throw std::runtime_error("cannot list " + dir.string() + ": " + ec.message());
 }
 

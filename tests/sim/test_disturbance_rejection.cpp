@@ -4,21 +4,19 @@
 // `uuvsim montecarlo`.
 #include <catch2/catch.hpp>
 
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include "config/scenario.hpp"
 #include "run/feasibility.hpp"
 #include "run/run.hpp"
+#include "uuvsim_runner.hpp"
 
 using namespace uuvtrack;
 using namespace uuvtrack::sim;
+using uuvtrack_test::slurp;
+using uuvtrack_test::TempFolder;
+using uuvtrack_test::uuvsim;
 namespace fs = std::filesystem;
 
 namespace {
@@ -32,21 +30,6 @@ const DisturbanceRejection& find(const std::vector<DisturbanceRejection>& all, C
     if (r.kind == kind && r.channel == channel) return r;
   FAIL("no entry for channel " << channel);
   return all.front();
-}
-
-/// `uuvsim ARGS` with stdout and stderr in `log`; the exit code.
-int uuvsim(const std::string& args, std::string& log) {
-  const fs::path file =
-      fs::temp_directory_path() / ("uuvsim_rejection_" + std::to_string(::getpid()));
-  const std::string cmd =
-      std::string("'") + UUVSIM_EXE + "' " + args + " > '" + file.string() + "' 2>&1";
-  const int status = std::system(cmd.c_str());
-  std::ifstream in(file);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  log = ss.str();
-  fs::remove(file);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 }  // namespace
@@ -117,13 +100,9 @@ TEST_CASE("disturbance rejection: every shipped scenario is inside its bound",
 
 TEST_CASE("disturbance rejection: validate and montecarlo warn where the bound is passed",
           "[sim][feasibility]") {
-  const fs::path dir = fs::temp_directory_path() / ("uuvsim_rej_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const TempFolder dir("rejection");
   const fs::path helix = kRoot / "scenarios/bluerov2_helix.yaml";
-  std::ifstream in(helix);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  std::string text = ss.str();
+  std::string text = slurp(helix);
   const std::string nominal = "amplitude: [5, 4.5, 4, 1, 0.5, 1.5]";
   const auto at = text.find(nominal);
   REQUIRE(at != std::string::npos);
@@ -131,25 +110,24 @@ TEST_CASE("disturbance rejection: validate and montecarlo warn where the bound i
   const auto veh = text.find("../vehicles/");
   REQUIRE(veh != std::string::npos);
   text.replace(veh, 12, (kRoot / "vehicles").string() + "/");
-  const fs::path strong = dir / "strong.yaml";
-  std::ofstream(strong) << text;
+  const fs::path strong = dir.write("strong.yaml", text);
 
   std::string log;
-  CHECK(uuvsim("validate '" + strong.string() + "'", log) == 0);  // a warning, not an error
+  CHECK(uuvsim(dir.dir, "validate '" + strong.string() + "'", log) ==
+        0);  // a warning, not an error
   CHECK(log.find("dlismc rejects at most") != std::string::npos);
   CHECK(log.find("on tau_r") != std::string::npos);
   CHECK(log.find("C-6a") != std::string::npos);
-  CHECK(uuvsim("validate '" + helix.string() + "'", log) == 0);
+  CHECK(uuvsim(dir.dir, "validate '" + helix.string() + "'", log) == 0);
   CHECK(log.find("rejects") == std::string::npos);
 
   // The study's largest disturbance factor against the bound (about 1.16 on the yaw channel
   // of the Heavy's gains): a warning at 2, none at 1.1.
   const std::string mc = "montecarlo '" + helix.string() + "' --runs 1 -q -c dlismc -o '" +
-                         (dir / "mc.json").string() + "'";
-  CHECK(uuvsim(mc + " --disturbance-max 2", log) == 0);
+                         (dir.dir / "mc.json").string() + "'";
+  CHECK(uuvsim(dir.dir, mc + " --disturbance-max 2", log) == 0);
   CHECK(log.find("dlismc rejects the disturbance on tau_r only up to a factor") !=
         std::string::npos);
-  CHECK(uuvsim(mc + " --disturbance-max 1.1", log) == 0);
+  CHECK(uuvsim(dir.dir, mc + " --disturbance-max 1.1", log) == 0);
   CHECK(log.find("rejects the disturbance") == std::string::npos);
-  fs::remove_all(dir);
 }
