@@ -230,3 +230,81 @@ TEST_CASE("Faults: the dump reads back, summary.json lists them as applied", "[s
   CHECK(faults[2].contains("stuck_thrust_n"));
   CHECK(j["thrusters"].contains("command_fraction_in_service"));
 }
+
+TEST_CASE("Faults: told, the errors meet the claims; untold, the same fault is worse",
+          "[sim][faults]") {
+  // scenarios/bluerov2_fault.yaml (told) and bluerov2_fault_untold.yaml: one fault, the
+  // switch `told` the only difference. Told, the allocation redistributes over the three
+  // horizontal thrusters that remain and the time-triggered laws meet the file's claims
+  // (twice DLISMC's figures on it, scripts/derive_claims.py); EDLISMC meets its position and
+  // linear-velocity claims (its attitude ripple misses the others, docs/vehicles.md).
+  // Untold, the allocation goes on using thruster 1's column: every law ends at least 1.5
+  // times the told run's final position error, and the time-triggered ones miss a claim of
+  // the told file.
+  const Scenario told = loadScenario((kRoot / "scenarios/bluerov2_fault.yaml").string());
+  const Scenario untold = loadScenario((kRoot / "scenarios/bluerov2_fault_untold.yaml").string());
+  REQUIRE(told.fault_count == 1);
+  REQUIRE(untold.fault_count == 1);
+  REQUIRE(told.has_claims);
+  CHECK(told.faults[0].told);
+  CHECK_FALSE(untold.faults[0].told);
+  // The same fault, mission and gains otherwise.
+  CHECK(untold.faults[0].thruster == told.faults[0].thruster);
+  CHECK(untold.faults[0].kind == told.faults[0].kind);
+  CHECK(untold.faults[0].from == told.faults[0].from);
+  CHECK(untold.duration == told.duration);
+  CHECK(untold.eta0 == told.eta0);
+  RunOptions o;
+  o.keep_rows = false;
+  for (const ControllerKind kind : kAllControllers) {
+    const RunResult a = runScenario(told, kind, o);
+    const RunResult b = runScenario(untold, kind, o);
+    INFO(controllerKindName(kind));
+    REQUIRE(a.ok);
+    REQUIRE(b.ok);
+    const double pos_told = a.errors[ErrorFigure::kPosition].final_max;
+    const double pos_untold = b.errors[ErrorFigure::kPosition].final_max;
+    INFO("final position error told " << pos_told << " m, untold " << pos_untold << " m");
+    if (kind == ControllerKind::kEdlismc) {
+      CHECK(pos_told <= told.claims[ErrorFigure::kPosition]);
+      CHECK(a.errors[ErrorFigure::kLinearVelocity].final_max <=
+            told.claims[ErrorFigure::kLinearVelocity]);
+    } else {
+      CHECK(withinClaims(a.errors, told.claims));
+      CHECK_FALSE(withinClaims(b.errors, told.claims));
+    }
+    CHECK(pos_untold >= 1.5 * pos_told);
+  }
+}
+
+TEST_CASE("Faults: told, the allocation keeps the direction of a request it must shorten",
+          "[sim][faults]") {
+  // Thruster 1 dead from the start, the controller told, and the vehicle 1 m further off
+  // than the station scenario's start: PID asks more surge and sway than the three
+  // horizontal thrusters that remain give. The allocation (`scale`) shortens the request
+  // and keeps its direction: B u = s tau with 0 < s <= 1, the dead thruster gets nothing,
+  // every limit holds.
+  Scenario sc = stationWith(1, FaultKind::kDead, 0.0, true);
+  sc.eta0(0) -= 1.0;
+  sc.eta0(1) += 1.0;
+  const RunResult r = runRows(sc, ControllerKind::kPid);
+  CHECK(r.faults[0].full_rank);
+  int shortened = 0;
+  for (const SampleRow& row : r.rows) {
+    INFO("t = " << row.t);
+    CHECK(row.u_sent[0] == 0.0);
+    const double asked = row.tau_computed.norm();
+    const double given = row.tau_sent.norm();
+    if (asked < 1e-9) continue;
+    CHECK(row.tau_sent.dot(row.tau_computed) >= (1 - 1e-9) * asked * given);
+    CHECK(given <= asked * (1 + 1e-9));
+    if (given < 0.99 * asked) ++shortened;
+    for (int i = 0; i < sc.thrusters.count; ++i) {
+      const auto& m = sc.thrusters[i].model;
+      CHECK(row.u_sent[static_cast<std::size_t>(i)] <= m.forward_limit * (1 + 1e-9));
+      CHECK(row.u_sent[static_cast<std::size_t>(i)] >= -m.reverse_limit * (1 + 1e-9));
+    }
+  }
+  // The case is exercised: some samples ask more than the thrusters give.
+  CHECK(shortened > 0);
+}
