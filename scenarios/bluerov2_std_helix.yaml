@@ -43,7 +43,7 @@ solver:
 # twice what the time-triggered DLISMC reaches on this file, rounded down to two digits
 # (scripts/derive_claims.py writes this block; a test checks it).
 claims:
-  position_m: 0.059
+  position_m: 0.065
   angle_rad: 0.36
-  linear_velocity_mps: 0.038
-  angular_velocity_radps: 0.069
+  linear_velocity_mps: 0.042
+  angular_velocity_radps: 0.07

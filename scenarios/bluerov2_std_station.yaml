@@ -33,7 +33,7 @@ solver:
 # twice what the time-triggered DLISMC reaches on this file, rounded down to two digits
 # (scripts/derive_claims.py writes this block; a test checks it).
 claims:
-  position_m: 0.065
+  position_m: 0.072
   angle_rad: 0.1
-  linear_velocity_mps: 0.041
+  linear_velocity_mps: 0.044
   angular_velocity_radps: 0.03

@@ -89,40 +89,55 @@ thrusters:
   actuated: {theta: false}   # no pitch moment: both vertical thrusters sit at x = 0
   allocation: scale        # direction-preserving scaling (allocation/allocator.hpp)
   trigger: per_thruster    # the event trigger gates each thruster's command (the bus)
-  sigma: 0.02              # [-] relative threshold per thruster (the Heavy's)
-  xi: 0.731                # [N] absolute threshold per thruster
+  sigma: 0.01              # [-] relative threshold per thruster (tuned with the gains below)
+  xi: 0.911                # [N] absolute threshold per thruster
 
-# The Heavy's sets (vehicles/bluerov2_heavy.yaml), not retuned for this lighter vehicle.
+# The controllers tuned for this vehicle (docs/lab/bluerov2-gains.md, "The standard
+# BlueROV2"), on scenarios/bluerov2_std_helix.yaml and bluerov2_std_station.yaml together,
+# from the Heavy's sets, with the Heavy's objectives on the axes the thrusters reach (pitch
+# is passive):
+# - EDLISMC and DLISMC share one set (and the gate's sigma and xi above): the smallest
+#   EDLISMC thrusters.command_fraction of the two files, subject to roll and yaw errors
+#   within 0.05 rad, p and r rate errors within 0.3 rad/s, position and linear-velocity
+#   errors within 0.04 m and 0.04 m/s; 300 wide and 500 local steps,
+#   `PYTHONPATH=build/default/python /usr/bin/python3 docs/lab/bluerov2_std_search.py ismc
+#   --seed 1 --wide 300 --local 500 OUT`.
+# - PID and DLPID: the smallest largest final error of the two files relative to 2 cm /
+#   0.02 rad / 2 cm/s / 0.05 rad/s (x y z, roll, yaw; u v w, p, r); 300 random and 100 local
+#   candidates, one gain for the translational and one for the rotational channels,
+#   `... bluerov2_std_search.py pid --seed 3 --random 300 --local 100 OUT` (dlpid alike).
+# Rates per channel (x y z phi theta psi, u v w p q r): K = alpha2/alpha1 and eps [1/s];
+# pitch's are the Heavy's, unused (no thruster acts on pitch).
 controllers:
   edlismc:
     coupling: measured   # the reading these gains were found with (docs/equations.md D-6)
     location:
       alpha1: [1.9, 1.9, 1.9, 13, 13, 13]
-      alpha2: [0.456, 0.456, 0.456, 10.304, 3.904, 4.647]
-      eps: [1.5, 1.5, 1.5, 1.561, 2.225, 1.108]
+      alpha2: [0.456, 0.456, 0.456, 10.3, 3.904, 4.647]
+      eps: [1.5, 1.5, 1.5, 1.973, 2.225, 1.108]
     speed:
       alpha1: [1, 1, 1, 1, 1, 1]
-      alpha2: [2.963, 3.135, 3.565, 4.256, 2.318, 2.817]
-      eps: [1.088, 1.398, 1.331, 6.349, 6.519, 5.998]
+      alpha2: [2.7, 2.856, 3.248, 3.947, 2.318, 2.533]
+      eps: [1.088, 1.398, 1.331, 6.349, 6.519, 5.967]
     trigger:
       min_interval: 0
-      policy: {kind: filtered, filter_time_constant: 0.034}   # [s] low-pass of each thruster command before the gate
+      policy: {kind: filtered, filter_time_constant: 0.02355}   # [s] low-pass of each thruster command before the gate
   dlismc:
     coupling: measured
     location:
       alpha1: [1.9, 1.9, 1.9, 13, 13, 13]
-      alpha2: [0.456, 0.456, 0.456, 10.304, 3.904, 4.647]
-      eps: [1.5, 1.5, 1.5, 1.561, 2.225, 1.108]
+      alpha2: [0.456, 0.456, 0.456, 10.3, 3.904, 4.647]
+      eps: [1.5, 1.5, 1.5, 1.973, 2.225, 1.108]
     speed:
       alpha1: [1, 1, 1, 1, 1, 1]
-      alpha2: [2.963, 3.135, 3.565, 4.256, 2.318, 2.817]
-      eps: [1.088, 1.398, 1.331, 6.349, 6.519, 5.998]
+      alpha2: [2.7, 2.856, 3.248, 3.947, 2.318, 2.533]
+      eps: [1.088, 1.398, 1.331, 6.349, 6.519, 5.967]
   pid:
-    kp: [325, 325, 325, 23.7, 23.7, 23.7]
-    ki: [103, 103, 103, 93.1, 93.1, 93.1]
-    kd: [105, 105, 105, 3.35, 3.35, 3.35]
+    kp: [1380, 1380, 1380, 25.2, 25.2, 25.2]
+    ki: [274, 274, 274, 139, 139, 139]
+    kd: [86.5, 86.5, 86.5, 2.95, 2.95, 2.95]
   dlpid:
-    kp_location: [1.25, 1.25, 1.25, 3.37, 3.37, 3.37]
-    ki_location: [0.0883, 0.0883, 0.0883, 0.743, 0.743, 0.743]
-    kp_speed: [105, 105, 105, 1.92, 1.92, 1.92]
-    ki_speed: [252, 252, 252, 9.61, 9.61, 9.61]
+    kp_location: [4.59, 4.59, 4.59, 14.6, 14.6, 14.6]
+    ki_location: [0.435, 0.435, 0.435, 0.711, 0.711, 0.711]
+    kp_speed: [92.7, 92.7, 92.7, 3.2, 3.2, 3.2]
+    ki_speed: [118, 118, 118, 7.83, 7.83, 7.83]

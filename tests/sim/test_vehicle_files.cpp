@@ -336,3 +336,42 @@ TEST_CASE("A vehicle file carries the gains tuned for it, default gains are flag
   REQUIRE(none.warnings.size() == 4);
   CHECK_THAT(none.warnings[0], Contains("controllers.edlismc: no gains for this vehicle"));
 }
+
+TEST_CASE("A scenario that names a vehicle file and no controllers tracks with its gains",
+          "[sim][vehicle]") {
+  // Per vehicle with tuned gains, a bare scenario (the vehicle file, a station-keeping
+  // mission of its own and the tuned station scenario's disturbance, no `controllers:`)
+  // runs the file's gains, and every kind ends within twice the final position error it
+  // reaches on the tuned scenario.
+  struct Case {
+    const char* vehicle;
+    const char* tuned;
+  };
+  for (const Case c : {Case{"bluerov2_heavy.yaml", "bluerov2_station.yaml"},
+                       Case{"bluerov2.yaml", "bluerov2_std_station.yaml"}}) {
+    const Scenario tuned = loadScenario((kRoot / "scenarios" / c.tuned).string());
+    Scenario bare = parseScenario(
+        "name: bare\nduration: 60\ncontrol_period: 0.1\n"
+        "initial_state:\n  eta: [0.3, 0.2, 1.2, 0, 0, 0.2]\n"
+        "trajectory:\n  type: setpoint\n  pose: [-0.2, 0.5, 1.8, 0, 0, -pi/3]\n"
+        "vehicle_file: " +
+            (kRoot / "vehicles" / c.vehicle).string() + "\n",
+        "bare.yaml");
+    REQUIRE(bare.warnings.empty());  // no "no gains for this vehicle"
+    bare.disturbance = tuned.disturbance;
+    RunOptions o;
+    o.keep_rows = false;
+    for (const ControllerKind kind : kAllControllers) {
+      INFO(c.vehicle << ", " << controllerKindName(kind));
+      const RunResult a = runScenario(tuned, kind, o);
+      const RunResult b = runScenario(bare, kind, o);
+      REQUIRE(a.ok);
+      REQUIRE(b.ok);
+      INFO("final position error: tuned scenario " << a.errors[ErrorFigure::kPosition].final_max
+                                                   << " m, bare "
+                                                   << b.errors[ErrorFigure::kPosition].final_max);
+      CHECK(b.errors[ErrorFigure::kPosition].final_max <=
+            2 * a.errors[ErrorFigure::kPosition].final_max);
+    }
+  }
+}
