@@ -107,7 +107,7 @@ thrusters:
 #   candidates, one gain for the translational and one for the rotational channels,
 #   `... bluerov2_std_search.py pid --seed 3 --random 300 --local 100 OUT` (dlpid alike).
 # Rates per channel (x y z phi theta psi, u v w p q r): K = alpha2/alpha1 and eps [1/s];
-# pitch's are the Heavy's, unused (no thruster acts on pitch).
+# pitch's are the Heavy's, not searched (no thruster acts on pitch).
 controllers:
   edlismc:
     coupling: measured   # the reading these gains were found with (docs/equations.md D-6)

@@ -231,7 +231,7 @@ TEST_CASE("Faults: the dump reads back, summary.json lists them as applied", "[s
   CHECK(j["thrusters"].contains("command_fraction_in_service"));
 }
 
-TEST_CASE("Faults: told, the errors meet the claims; untold, the same fault is worse",
+TEST_CASE("Faults: told, the errors meet the claims, untold, the same fault is worse",
           "[sim][faults]") {
   // scenarios/bluerov2_fault.yaml (told) and bluerov2_fault_untold.yaml: one fault, the
   // switch `told` the only difference. Told, the allocation redistributes over the three
