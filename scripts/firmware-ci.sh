@@ -19,8 +19,9 @@
 #   5. run under QEMU with -icount (deterministic): EDLISMC instructions per controller
 #      step <= 10000, stack high-water mark <= 2 KiB; the C facade demo passes; the same
 #      budgets for the 8-thruster image (uuvtrack_fw_thr8) and its C facade demo
-#      (uuvtrack_fw_c_thr8); for the navigation image (uuvtrack_fw_nav8) the instruction
-#      budget holds filter + controller per control step
+#      (uuvtrack_fw_c_thr8) and the standard 6-thruster BlueROV2 (uuvtrack_fw_std6); for
+#      the navigation image (uuvtrack_fw_nav8) the instruction budget holds filter +
+#      controller per control step
 #   6. trace of QEMU vs host within the tolerances of examples/firmware/compare_traces.py
 #   7. negative tests, each expected to FAIL: an Eigen::VectorXf on the step path (link
 #      error: no heap), the same linked against a fake heap (symbol check), a double on
@@ -43,6 +44,9 @@ HOST=build/fw-host
 LOG=build/fw-ci
 TOOLCHAIN="$PWD/cmake/arm-none-eabi.cmake"
 mkdir -p "$LOG"
+
+# Every image, for the M4 ($M4/<name>.elf) and the host ($HOST/<name>).
+IMAGES=(uuvtrack_fw uuvtrack_fw_c uuvtrack_fw_thr8 uuvtrack_fw_c_thr8 uuvtrack_fw_nav8 uuvtrack_fw_std6)
 
 failures=()
 fail() { echo "firmware-ci: FAIL $*"; failures+=("$*"); }
@@ -84,33 +88,35 @@ cmake --build "$M4" -j "$JOBS" >"$LOG/build-m4.log" 2>&1 || {
 grep -E "FLASH|RAM" "$LOG/build-m4.log" || true
 cmake -S examples/firmware -B "$HOST" -DUUVTRACK_FW_NEGATIVE=none >"$LOG/configure-host.log"
 cmake --build "$HOST" -j "$JOBS" >"$LOG/build-host.log" 2>&1 || { cat "$LOG/build-host.log"; exit 1; }
-for f in "$M4/uuvtrack_fw.elf" "$M4/uuvtrack_fw_c.elf" "$HOST/uuvtrack_fw" "$HOST/uuvtrack_fw_c" \
-         "$M4/uuvtrack_fw_thr8.elf" "$M4/uuvtrack_fw_c_thr8.elf" "$HOST/uuvtrack_fw_thr8" \
-         "$HOST/uuvtrack_fw_c_thr8" "$M4/uuvtrack_fw_nav8.elf" "$HOST/uuvtrack_fw_nav8"; do
-  [ -f "$f" ] || { echo "firmware-ci: FAIL build: $f missing"; exit 1; }
+for image in "${IMAGES[@]}"; do
+  for f in "$M4/$image.elf" "$HOST/$image"; do
+    [ -f "$f" ] || { echo "firmware-ci: FAIL build: $f missing"; exit 1; }
+  done
 done
 pass "builds"
 
 # ------------------------------------------------------------------ 3. symbols
 echo "== symbol check"
-for elf in "$M4/uuvtrack_fw.elf" "$M4/uuvtrack_fw_c.elf" "$M4/uuvtrack_fw_thr8.elf" "$M4/uuvtrack_fw_c_thr8.elf" \
-           "$M4/uuvtrack_fw_nav8.elf"; do
+for image in "${IMAGES[@]}"; do
+  elf="$M4/$image.elf"
   if symbol_check "$elf"; then pass "symbols: $(basename "$elf") has no heap/C++ runtime/unwinder/RTTI/double"
   else fail "symbols: $(basename "$elf")"; fi
 done
 
 # ------------------------------------------------------------------ 4. size
 echo "== size"
-arm-none-eabi-size "$M4/uuvtrack_fw.elf" "$M4/uuvtrack_fw_c.elf" "$M4/uuvtrack_fw_thr8.elf" \
-  "$M4/uuvtrack_fw_c_thr8.elf" "$M4/uuvtrack_fw_nav8.elf" | tee "$LOG/size.txt"
+elfs=()
+for image in "${IMAGES[@]}"; do elfs+=("$M4/$image.elf"); done
+arm-none-eabi-size "${elfs[@]}" | tee "$LOG/size.txt"
 arm-none-eabi-size -A "$M4/uuvtrack_fw.elf" | grep -E "^\.(isr_vector|text|ARM|data|bss|stack)" || true
-for elf in "$M4/uuvtrack_fw.elf" "$M4/uuvtrack_fw_c.elf" "$M4/uuvtrack_fw_thr8.elf" "$M4/uuvtrack_fw_c_thr8.elf" \
-           "$M4/uuvtrack_fw_nav8.elf"; do
-  text=$(arm-none-eabi-size "$elf" | awk 'NR==2 {print $1}')
+textof() { arm-none-eabi-size "$M4/$1.elf" | awk 'NR==2 {print $1}'; }
+for image in "${IMAGES[@]}"; do
+  elf="$M4/$image.elf"
+  text=$(textof "$image")
   if [ "$text" -le "$BUDGET_TEXT_BYTES" ]; then pass "size: $(basename "$elf") text $text <= $BUDGET_TEXT_BYTES B"
   else fail "size: $(basename "$elf") text $text > $BUDGET_TEXT_BYTES B"; fi
 done
-six_text=$(arm-none-eabi-size "$M4/uuvtrack_fw.elf" | awk 'NR==2 {print $1}')
+six_text=$(textof uuvtrack_fw)
 if [ "$six_text" -le "$REPORT_TEXT_SIX_CHANNEL" ]; then
   echo "   report: six-channel EDLISMC image text $six_text B, within $REPORT_TEXT_SIX_CHANNEL B"
 else
@@ -119,125 +125,99 @@ fi
 
 # ------------------------------------------------------------------ 5. QEMU runs + budgets
 echo "== QEMU mps2-an386 runs (-icount shift=$ICOUNT_SHIFT)"
-if qemu_run "$M4/uuvtrack_fw.elf" "$LOG/m4_fw.txt" && grep -q '^# done' "$LOG/m4_fw.txt"; then
-  pass "qemu: uuvtrack_fw ran to the end"
-else
-  fail "qemu: uuvtrack_fw did not finish (see $LOG/m4_fw.txt)"
-fi
-grep -E '^[SIM] ' "$LOG/m4_fw.txt" || true
-step_max=$(sed -n 's/^I controller_step_edlismc .* max=\([0-9]*\).*/\1/p' "$LOG/m4_fw.txt")
-step_mean=$(sed -n 's/^I controller_step_edlismc .* mean=\([0-9]*\).*/\1/p' "$LOG/m4_fw.txt")
-stack_hw=$(sed -n 's/^M stack_high_water_bytes=\([0-9]*\).*/\1/p' "$LOG/m4_fw.txt")
-if [ -n "$step_max" ] && [ "$step_max" -le "$BUDGET_STEP_INSTRUCTIONS" ]; then
-  pass "instructions: EDLISMC step max $step_max (mean $step_mean) <= $BUDGET_STEP_INSTRUCTIONS"
-else
-  fail "instructions: EDLISMC step max '${step_max}' > $BUDGET_STEP_INSTRUCTIONS (or not measured)"
-fi
-if [ -n "$stack_hw" ] && [ "$stack_hw" -le "$BUDGET_STACK_BYTES" ]; then
-  pass "stack: high-water mark $stack_hw <= $BUDGET_STACK_BYTES B"
-else
-  fail "stack: high-water mark '${stack_hw}' > $BUDGET_STACK_BYTES B (or not measured)"
-fi
-echo "   largest frames (-fstack-usage):"
-find "$M4/CMakeFiles/uuvtrack_fw.dir" "$M4/CMakeFiles/fw_platform.dir" -name '*.su' -exec cat {} + |
-  sort -t$'\t' -k2 -n | tail -5 | sed -E 's/^[^:]*:[0-9]+:[0-9]+://' |
-  awk -F'\t' '{printf "    %6d B  %s\n", $2, substr($1, 1, 110)}'
+# check_image KEY IMAGE STATS WHAT: runs $M4/IMAGE.elf under QEMU (trace $LOG/m4_<IMAGE
+# without uuvtrack_>.txt), checks that it ran to the end, holds the maximum of its "I STATS"
+# line (instructions per control step) to BUDGET_STEP_INSTRUCTIONS and its stack high-water
+# mark to BUDGET_STACK_BYTES, and prints its largest frames. WHAT names the counted step in
+# the messages. Sets KEY_max, KEY_mean (instructions), KEY_stack (high-water mark, whole
+# program) and KEY_step_stack (one controller step), empty when not measured.
+check_image() {
+  local key=$1 image=$2 stats=$3 what=$4
+  local out="$LOG/m4_${image#uuvtrack_}.txt" max mean stack step_stack
+  if qemu_run "$M4/$image.elf" "$out" && grep -q '^# done' "$out"; then
+    pass "qemu: $image ran to the end"
+  else
+    fail "qemu: $image did not finish (see $out)"
+  fi
+  grep -E '^[SNIM] ' "$out" || true
+  max=$(sed -n "s/^I $stats .* max=\([0-9]*\).*/\1/p" "$out")
+  mean=$(sed -n "s/^I $stats .* mean=\([0-9]*\).*/\1/p" "$out")
+  stack=$(sed -n 's/^M stack_high_water_bytes=\([0-9]*\).*/\1/p' "$out")
+  step_stack=$(sed -n 's/^M .*controller_step_stack_bytes=\([0-9]*\).*/\1/p' "$out")
+  if [ -n "$max" ] && [ "$max" -le "$BUDGET_STEP_INSTRUCTIONS" ]; then
+    pass "instructions: $image, $what max $max (mean $mean) <= $BUDGET_STEP_INSTRUCTIONS"
+  else
+    fail "instructions: $image, $what max '${max}' > $BUDGET_STEP_INSTRUCTIONS (or not measured)"
+  fi
+  if [ -n "$stack" ] && [ "$stack" -le "$BUDGET_STACK_BYTES" ]; then
+    pass "stack: $image high-water mark $stack <= $BUDGET_STACK_BYTES B"
+  else
+    fail "stack: $image high-water mark '${stack}' > $BUDGET_STACK_BYTES B (or not measured)"
+  fi
+  echo "   largest frames of $image (-fstack-usage):"
+  find "$M4/CMakeFiles/$image.dir" "$M4/CMakeFiles/fw_platform.dir" -name '*.su' -exec cat {} + |
+    sort -t$'\t' -k2 -n | tail -5 | sed -E 's/^[^:]*:[0-9]+:[0-9]+://' |
+    awk -F'\t' '{printf "    %6d B  %s\n", $2, substr($1, 1, 110)}'
+  printf -v "${key}_max" '%s' "$max"
+  printf -v "${key}_mean" '%s' "$mean"
+  printf -v "${key}_stack" '%s' "$stack"
+  printf -v "${key}_step_stack" '%s' "$step_stack"
+}
+# check_c_demo IMAGE WHAT: the C facade demo IMAGE under QEMU passes its own checks.
+check_c_demo() {
+  local image=$1 what=$2 out="$LOG/m4_${1#uuvtrack_}.txt"
+  if qemu_run "$M4/$image.elf" "$out" && grep -q '^C result failures=0' "$out"; then
+    pass "qemu: $what passes its checks"
+  else
+    grep 'C FAIL' "$out" || true
+    fail "qemu: $what (see $out)"
+  fi
+}
 
-if qemu_run "$M4/uuvtrack_fw_c.elf" "$LOG/m4_fw_c.txt" && grep -q '^C result failures=0' "$LOG/m4_fw_c.txt"; then
-  pass "qemu: C facade demo passes its checks"
-else
-  grep 'C FAIL' "$LOG/m4_fw_c.txt" || true
-  fail "qemu: C facade demo (see $LOG/m4_fw_c.txt)"
-fi
-
-# The 8-thruster image: the same budgets on its EDLISMC step (law, allocation, per-thruster
-# gate) and its stack.
-if qemu_run "$M4/uuvtrack_fw_thr8.elf" "$LOG/m4_fw_thr8.txt" && grep -q '^# done' "$LOG/m4_fw_thr8.txt"; then
-  pass "qemu: uuvtrack_fw_thr8 ran to the end"
-else
-  fail "qemu: uuvtrack_fw_thr8 did not finish (see $LOG/m4_fw_thr8.txt)"
-fi
-grep -E '^[SIM] ' "$LOG/m4_fw_thr8.txt" || true
-thr8_max=$(sed -n 's/^I controller_step_edlismc_thr8 .* max=\([0-9]*\).*/\1/p' "$LOG/m4_fw_thr8.txt")
-thr8_mean=$(sed -n 's/^I controller_step_edlismc_thr8 .* mean=\([0-9]*\).*/\1/p' "$LOG/m4_fw_thr8.txt")
-thr8_stack=$(sed -n 's/^M stack_high_water_bytes=\([0-9]*\).*/\1/p' "$LOG/m4_fw_thr8.txt")
-thr8_step_stack=$(sed -n 's/^M .*controller_step_stack_bytes=\([0-9]*\).*/\1/p' "$LOG/m4_fw_thr8.txt")
-if [ -n "$thr8_max" ] && [ "$thr8_max" -le "$BUDGET_STEP_INSTRUCTIONS" ]; then
-  pass "instructions: 8-thruster EDLISMC step max $thr8_max (mean $thr8_mean) <= $BUDGET_STEP_INSTRUCTIONS"
-else
-  fail "instructions: 8-thruster EDLISMC step max '${thr8_max}' > $BUDGET_STEP_INSTRUCTIONS (or not measured)"
-fi
-if [ -n "$thr8_stack" ] && [ "$thr8_stack" -le "$BUDGET_STACK_BYTES" ]; then
-  pass "stack: 8-thruster image high-water mark $thr8_stack <= $BUDGET_STACK_BYTES B"
-else
-  fail "stack: 8-thruster image high-water mark '${thr8_stack}' > $BUDGET_STACK_BYTES B (or not measured)"
-fi
-echo "   largest frames of the 8-thruster image (-fstack-usage):"
-find "$M4/CMakeFiles/uuvtrack_fw_thr8.dir" -name '*.su' -exec cat {} + |
-  sort -t$'\t' -k2 -n | tail -5 | sed -E 's/^[^:]*:[0-9]+:[0-9]+://' |
-  awk -F'\t' '{printf "    %6d B  %s\n", $2, substr($1, 1, 110)}'
-if qemu_run "$M4/uuvtrack_fw_c_thr8.elf" "$LOG/m4_fw_c_thr8.txt" && grep -q '^C result failures=0' "$LOG/m4_fw_c_thr8.txt"; then
-  pass "qemu: 8-thruster C facade demo passes its checks"
-else
-  grep 'C FAIL' "$LOG/m4_fw_c_thr8.txt" || true
-  fail "qemu: 8-thruster C facade demo (see $LOG/m4_fw_c_thr8.txt)"
-fi
-
+# The six-channel image: the EDLISMC step (location loop + speed loop + gate).
+check_image fw uuvtrack_fw controller_step_edlismc "EDLISMC step"
+check_c_demo uuvtrack_fw_c "C facade demo"
+# The 8-thruster image: its EDLISMC step (law, allocation, per-thruster gate).
+check_image thr8 uuvtrack_fw_thr8 controller_step_edlismc_thr8 "8-thruster EDLISMC step"
+check_c_demo uuvtrack_fw_c_thr8 "8-thruster C facade demo"
 # The navigation image: the 8-thruster controller fed by the navigation observer. The
 # instruction budget holds the control step as a whole, filter + controller (the sum of the
 # two counted calls of each sample); the filter alone is reported.
-if qemu_run "$M4/uuvtrack_fw_nav8.elf" "$LOG/m4_fw_nav8.txt" && grep -q '^# done' "$LOG/m4_fw_nav8.txt"; then
-  pass "qemu: uuvtrack_fw_nav8 ran to the end"
-else
-  fail "qemu: uuvtrack_fw_nav8 did not finish (see $LOG/m4_fw_nav8.txt)"
-fi
-grep -E '^[SNIM] ' "$LOG/m4_fw_nav8.txt" || true
-nav_max=$(sed -n 's/^I nav_step_edlismc_thr8 .* max=\([0-9]*\).*/\1/p' "$LOG/m4_fw_nav8.txt")
-nav_mean=$(sed -n 's/^I nav_step_edlismc_thr8 .* mean=\([0-9]*\).*/\1/p' "$LOG/m4_fw_nav8.txt")
+check_image nav uuvtrack_fw_nav8 nav_step_edlismc_thr8 "navigation image, filter + EDLISMC step"
 nav_filter_max=$(sed -n 's/^I filter_step_thr8 .* max=\([0-9]*\).*/\1/p' "$LOG/m4_fw_nav8.txt")
 nav_filter_mean=$(sed -n 's/^I filter_step_thr8 .* mean=\([0-9]*\).*/\1/p' "$LOG/m4_fw_nav8.txt")
-nav_stack=$(sed -n 's/^M stack_high_water_bytes=\([0-9]*\).*/\1/p' "$LOG/m4_fw_nav8.txt")
 nav_filter_stack=$(sed -n 's/^M filter_step_stack_bytes=\([0-9]*\).*/\1/p' "$LOG/m4_fw_nav8.txt")
-if [ -n "$nav_max" ] && [ "$nav_max" -le "$BUDGET_STEP_INSTRUCTIONS" ]; then
-  pass "instructions: navigation image, filter + EDLISMC step max $nav_max (mean $nav_mean) <= $BUDGET_STEP_INSTRUCTIONS"
-else
-  fail "instructions: navigation image, filter + EDLISMC step max '${nav_max}' > $BUDGET_STEP_INSTRUCTIONS (or not measured)"
-fi
-if [ -n "$nav_stack" ] && [ "$nav_stack" -le "$BUDGET_STACK_BYTES" ]; then
-  pass "stack: navigation image high-water mark $nav_stack <= $BUDGET_STACK_BYTES B"
-else
-  fail "stack: navigation image high-water mark '${nav_stack}' > $BUDGET_STACK_BYTES B (or not measured)"
-fi
 if grep -qE '^N E .* rejected_steps=0' "$LOG/m4_fw_nav8.txt"; then
   pass "navigation image: the observer rejected no step"
 else
   fail "navigation image: the observer rejected steps or printed no N line"
 fi
+# The standard BlueROV2 (6 thrusters, pitch passive): its EDLISMC step (law, allocation on
+# five DoFs, per-thruster gate).
+check_image std6 uuvtrack_fw_std6 controller_step_edlismc_std6 "6-thruster BlueROV2 EDLISMC step"
 
 # ------------------------------------------------------------------ 6. host vs QEMU
 echo "== host runs and trace comparison"
-if "$HOST/uuvtrack_fw" >"$LOG/host_fw.txt"; then pass "host: uuvtrack_fw ran"; else fail "host: uuvtrack_fw"; fi
-if "$HOST/uuvtrack_fw_c" >"$LOG/host_fw_c.txt"; then pass "host: C facade demo passes its checks"
-else fail "host: C facade demo (see $LOG/host_fw_c.txt)"; fi
-if python3 examples/firmware/compare_traces.py "$LOG/host_fw.txt" "$LOG/m4_fw.txt"; then
-  pass "trace: QEMU matches host within tolerance"
-else fail "trace: QEMU vs host"; fi
-if python3 examples/firmware/compare_traces.py --c "$LOG/host_fw_c.txt" "$LOG/m4_fw_c.txt"; then
-  pass "trace: C demo QEMU matches host"
-else fail "trace: C demo QEMU vs host"; fi
-if "$HOST/uuvtrack_fw_thr8" >"$LOG/host_fw_thr8.txt"; then pass "host: uuvtrack_fw_thr8 ran"; else fail "host: uuvtrack_fw_thr8"; fi
-if "$HOST/uuvtrack_fw_c_thr8" >"$LOG/host_fw_c_thr8.txt"; then pass "host: 8-thruster C facade demo passes its checks"
-else fail "host: 8-thruster C facade demo (see $LOG/host_fw_c_thr8.txt)"; fi
-if python3 examples/firmware/compare_traces.py --thr8 "$LOG/host_fw_thr8.txt" "$LOG/m4_fw_thr8.txt"; then
-  pass "trace: 8-thruster QEMU matches host within tolerance"
-else fail "trace: 8-thruster QEMU vs host"; fi
-if python3 examples/firmware/compare_traces.py --c "$LOG/host_fw_c_thr8.txt" "$LOG/m4_fw_c_thr8.txt"; then
-  pass "trace: 8-thruster C demo QEMU matches host"
-else fail "trace: 8-thruster C demo QEMU vs host"; fi
-if "$HOST/uuvtrack_fw_nav8" >"$LOG/host_fw_nav8.txt"; then pass "host: uuvtrack_fw_nav8 ran"; else fail "host: uuvtrack_fw_nav8"; fi
-if python3 examples/firmware/compare_traces.py --thr8 "$LOG/host_fw_nav8.txt" "$LOG/m4_fw_nav8.txt"; then
-  pass "trace: navigation image QEMU matches host within tolerance"
-else fail "trace: navigation image QEMU vs host"; fi
+# compare_image IMAGE WHAT [--thr8 | --c]: runs the host build of IMAGE (trace
+# $LOG/host_<IMAGE without uuvtrack_>.txt) and compares it with the QEMU trace
+# (examples/firmware/compare_traces.py; --thr8: 8 counts per trace line, --c: a C demo).
+compare_image() {
+  local image=$1 what=$2 mode=${3:-}
+  local name=${1#uuvtrack_}
+  local ran="ran"
+  [ "$mode" = --c ] && ran="ran and passed its checks"
+  if "$HOST/$image" >"$LOG/host_$name.txt"; then pass "host: $image $ran"
+  else fail "host: $image (see $LOG/host_$name.txt)"; fi
+  if python3 examples/firmware/compare_traces.py $mode "$LOG/host_$name.txt" "$LOG/m4_$name.txt"; then
+    pass "trace: $what QEMU matches host within tolerance"
+  else fail "trace: $what QEMU vs host"; fi
+}
+compare_image uuvtrack_fw "six-channel image"
+compare_image uuvtrack_fw_c "C demo" --c
+compare_image uuvtrack_fw_thr8 "8-thruster image" --thr8
+compare_image uuvtrack_fw_c_thr8 "8-thruster C demo" --c
+compare_image uuvtrack_fw_nav8 "navigation image" --thr8
+compare_image uuvtrack_fw_std6 "6-thruster BlueROV2 image"
 
 # ------------------------------------------------------------------ 7. negative tests
 if [ "${FW_SKIP_NEGATIVE:-0}" = 1 ]; then
@@ -300,22 +280,28 @@ fi  # FW_SKIP_NEGATIVE
 echo "== firmware lane figures"
 text=$(arm-none-eabi-size "$M4/uuvtrack_fw.elf" | awk 'NR==2 {print $1 " text, " $2 " data, " $3 " bss"}')
 echo "   image uuvtrack_fw.elf: $text (budget text $BUDGET_TEXT_BYTES)"
-echo "   EDLISMC step: max ${step_max:-?} mean ${step_mean:-?} instructions (budget $BUDGET_STEP_INSTRUCTIONS)"
-echo "   stack high-water: ${stack_hw:-?} B (budget $BUDGET_STACK_BYTES)"
-for elf in uuvtrack_fw_c uuvtrack_fw_thr8 uuvtrack_fw_c_thr8 uuvtrack_fw_nav8; do
-  text=$(arm-none-eabi-size "$M4/$elf.elf" | awk 'NR==2 {print $1 " text, " $2 " data, " $3 " bss"}')
-  echo "   image $elf.elf: $text"
+echo "   EDLISMC step: max ${fw_max:-?} mean ${fw_mean:-?} instructions (budget $BUDGET_STEP_INSTRUCTIONS)"
+echo "   stack high-water: ${fw_stack:-?} B (budget $BUDGET_STACK_BYTES)"
+for image in "${IMAGES[@]:1}"; do
+  text=$(arm-none-eabi-size "$M4/$image.elf" | awk 'NR==2 {print $1 " text, " $2 " data, " $3 " bss"}')
+  echo "   image $image.elf: $text"
 done
 echo "   8-thruster EDLISMC step: max ${thr8_max:-?} mean ${thr8_mean:-?} instructions; stack high-water ${thr8_stack:-?} B (one step ${thr8_step_stack:-?} B)"
 echo "   navigation image, filter + EDLISMC step: max ${nav_max:-?} mean ${nav_mean:-?} instructions (filter alone max ${nav_filter_max:-?} mean ${nav_filter_mean:-?}); stack high-water ${nav_stack:-?} B (one filter step ${nav_filter_stack:-?} B)"
+echo "   6-thruster BlueROV2 EDLISMC step: max ${std6_max:-?} mean ${std6_mean:-?} instructions; stack high-water ${std6_stack:-?} B (one step ${std6_step_stack:-?} B)"
 if [ "${FW_RECORD:-0}" = 1 ] && [ "${#failures[@]}" -eq 0 ]; then
-  textof() { arm-none-eabi-size "$M4/$1.elf" | awk 'NR==2 {print $1}'; }
   python3 scripts/results.py --record-firmware \
-    "step_max=$step_max" "step_mean=$step_mean" "stack=$stack_hw" \
+    "step_max=$fw_max" "step_mean=$fw_mean" "stack=$fw_stack" \
     "thr8_max=$thr8_max" "thr8_mean=$thr8_mean" "thr8_stack=$thr8_stack" \
     "thr8_step_stack=$thr8_step_stack" "text_fw=$(textof uuvtrack_fw)" \
     "text_fw_c=$(textof uuvtrack_fw_c)" "text_thr8=$(textof uuvtrack_fw_thr8)" \
-    "text_c_thr8=$(textof uuvtrack_fw_c_thr8)" "budget_text=$BUDGET_TEXT_BYTES" \
+    "text_c_thr8=$(textof uuvtrack_fw_c_thr8)" \
+    "nav8_max=$nav_max" "nav8_mean=$nav_mean" "nav8_filter_max=$nav_filter_max" \
+    "nav8_filter_mean=$nav_filter_mean" "nav8_stack=$nav_stack" \
+    "nav8_filter_stack=$nav_filter_stack" "text_nav8=$(textof uuvtrack_fw_nav8)" \
+    "std6_max=$std6_max" "std6_mean=$std6_mean" "std6_stack=$std6_stack" \
+    "std6_step_stack=$std6_step_stack" "text_std6=$(textof uuvtrack_fw_std6)" \
+    "budget_text=$BUDGET_TEXT_BYTES" \
     "budget_step=$BUDGET_STEP_INSTRUCTIONS" "budget_stack=$BUDGET_STACK_BYTES" \
     "report_text=$REPORT_TEXT_SIX_CHANNEL" || fail "record: docs/results/firmware.json"
 fi

@@ -480,6 +480,9 @@ def compare_records(stored, fresh, k, n):
 
 FIRMWARE_KEYS = ("step_max", "step_mean", "stack", "thr8_max", "thr8_mean", "thr8_stack",
                  "thr8_step_stack", "text_fw", "text_fw_c", "text_thr8", "text_c_thr8",
+                 "nav8_max", "nav8_mean", "nav8_filter_max", "nav8_filter_mean", "nav8_stack",
+                 "nav8_filter_stack", "text_nav8",
+                 "std6_max", "std6_mean", "std6_stack", "std6_step_stack", "text_std6",
                  "budget_text", "budget_step", "budget_stack", "report_text")
 
 
@@ -515,6 +518,21 @@ def record_firmware(pairs):
          f"{n(f['text_thr8'])} B (C-facade image {n(f['text_c_thr8'])} B)"],
         ["8 thrusters: stack high-water mark, whole program", f"{f['budget_stack'] // 1024} KiB",
          f"{n(f['thr8_stack'])} B (one controller step {n(f['thr8_step_stack'])} B)"],
+        ["8 thrusters + navigation filter: filter + EDLISMC step, instructions",
+         n(f["budget_step"]), f"{n(f['nav8_max'])} max, {n(f['nav8_mean'])} mean (filter alone "
+         f"{n(f['nav8_filter_max'])} max, {n(f['nav8_filter_mean'])} mean)"],
+        ["8 thrusters + navigation filter: image text", f"{f['budget_text'] // 1024} KiB",
+         f"{n(f['text_nav8'])} B"],
+        ["8 thrusters + navigation filter: stack high-water mark, whole program",
+         f"{f['budget_stack'] // 1024} KiB",
+         f"{n(f['nav8_stack'])} B (one filter step {n(f['nav8_filter_stack'])} B)"],
+        ["6 thrusters, pitch passive: float EDLISMC step (loops, allocation, gate), instructions",
+         n(f["budget_step"]), f"{n(f['std6_max'])} max, {n(f['std6_mean'])} mean"],
+        ["6 thrusters, pitch passive: image text", f"{f['budget_text'] // 1024} KiB",
+         f"{n(f['text_std6'])} B"],
+        ["6 thrusters, pitch passive: stack high-water mark, whole program",
+         f"{f['budget_stack'] // 1024} KiB",
+         f"{n(f['std6_stack'])} B (one controller step {n(f['std6_step_stack'])} B)"],
     ]
     doc = {"command": "FW_RECORD=1 scripts/firmware-ci.sh",
            "machine": "GCC 12.2 arm-none-eabi -O2 -ffp-contract=off, newlib nano, QEMU 7.2 "
@@ -522,9 +540,12 @@ def record_firmware(pairs):
            "source": "Written by the lane itself; docs/firmware.md explains each budget and how it "
                      "is measured.",
            "tables": [{"caption": "Six-channel image (`uuvtrack_fw`, `StaticController<float, "
-                                  "ControllerKind::kEdlismc>`, scenario 1, 1,000 steps) and the "
+                                  "ControllerKind::kEdlismc>`, scenario 1, 1,000 steps); the "
                                   "8-thruster BlueROV2 Heavy image (`uuvtrack_fw_thr8`, per-thruster "
-                                  "trigger, the helix of scenarios/bluerov2_helix.yaml).",
+                                  "trigger, the helix of scenarios/bluerov2_helix.yaml) and the same "
+                                  "with the navigation filter in the loop (`uuvtrack_fw_nav8`); the "
+                                  "standard 6-thruster BlueROV2 image (`uuvtrack_fw_std6`, pitch "
+                                  "passive, the helix of scenarios/bluerov2_std_helix.yaml).",
                        "columns": ["budget", "limit", "measured"], "rows": rows}]}
     write_json(os.path.join(DATA, "firmware.json"), doc)
 

@@ -8,7 +8,9 @@
 # Targets: uuvtrack_fw (EDLISMC on scenario 1, C++ API), uuvtrack_fw_c (the C facade
 # exercised from C), uuvtrack_fw_thr8 (EDLISMC of the 8-thruster BlueROV2 Heavy on its helix,
 # per-thruster trigger), uuvtrack_fw_nav8 (the same with the navigation observer in the
-# loop) and uuvtrack_fw_c_thr8 (the thruster C facade exercised from C). scripts/firmware-ci.sh builds both, checks symbols, sizes, runs them
+# loop), uuvtrack_fw_c_thr8 (the thruster C facade exercised from C) and uuvtrack_fw_std6
+# (EDLISMC of the standard 6-thruster BlueROV2, pitch passive, on its helix).
+# scripts/firmware-ci.sh builds each for both targets, checks symbols, sizes, runs them
 # under QEMU and on the host, and holds the budgets of docs/firmware.md.
 cmake_minimum_required(VERSION 3.25)
 project(uuvtrack_firmware LANGUAGES C CXX)
@@ -104,6 +106,7 @@ target_include_directories(uuvtrack_fw_c PRIVATE c_api)
 # (docs/firmware.md). heavy_step.cpp comes first on the link line so that the
 # linker keeps its -O2 copies of the template code several TUs instantiate.
 set_source_files_properties(src/heavy_setup.cpp src/main_thrusters.cpp src/main_nav.cpp
+                            src/std6_setup.cpp src/main_std6.cpp
                             src/run_report.cpp PROPERTIES COMPILE_OPTIONS "-Os")
 uuvtrack_fw_executable(uuvtrack_fw_thr8 src/heavy_step.cpp src/main_thrusters.cpp src/run_report.cpp
                        src/heavy_setup.cpp)
@@ -119,3 +122,7 @@ set_source_files_properties(c_api/c_demo_thr8.c c_api/uuvtrack_thr8_c.cpp
 uuvtrack_fw_executable(uuvtrack_fw_c_thr8 src/heavy_step.cpp c_api/c_demo_thr8.c
                        c_api/uuvtrack_thr8_c.cpp src/heavy_setup.cpp)
 target_include_directories(uuvtrack_fw_c_thr8 PRIVATE c_api)
+# The standard BlueROV2 (6 thrusters, pitch passive): the same split, its step
+# (std6_step.cpp) at -O2 and first on the link line.
+uuvtrack_fw_executable(uuvtrack_fw_std6 src/std6_step.cpp src/main_std6.cpp src/run_report.cpp
+                       src/std6_setup.cpp)

@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
 """Compare the trace of the firmware example on the host with the one under QEMU.
 
-Usage: compare_traces.py HOST_TRACE M4_TRACE          the C++ example (uuvtrack_fw)
-       compare_traces.py --thr8 HOST_TRACE M4_TRACE   the 8-thruster example (uuvtrack_fw_thr8)
+Usage: compare_traces.py HOST_TRACE M4_TRACE          the six-channel example (uuvtrack_fw)
+                                                      and the 6-thruster one (uuvtrack_fw_std6)
+       compare_traces.py --thr8 HOST_TRACE M4_TRACE   the 8-thruster examples (uuvtrack_fw_thr8,
+                                                      uuvtrack_fw_nav8)
        compare_traces.py --c HOST_TRACE M4_TRACE      the C facade demos (uuvtrack_fw_c,
                                                       uuvtrack_fw_c_thr8)
 
@@ -19,7 +21,8 @@ newlib, whose sinf/cosf differ in the last bit for most arguments). Tolerances:
     closed loop's own error band), total events within 10 %, summary rms errors within
     0.01. (The first differing second is printed for information.)
 The 8-thruster example (--thr8) has 8 command counts per trace line instead of 6 and the
-same tolerances (its D run is time-triggered too).
+same tolerances (its D run is time-triggered too); the 6-thruster example (uuvtrack_fw_std6)
+has 6, one per thruster, and the same tolerances.
 For the C demos: the first command ("C tau", or "C u" of the thruster demo) within 1e-3, the final pose of the hold loop
 ("C eta") within 0.01, its total events ("C loop") within 10 %.
 Prints what it measured; exits 1 when a tolerance is exceeded.

@@ -32,6 +32,14 @@ uuvtrack_add_test(NAME test_sim_firmware
   LABELS sim
   LIBS uuvsim_core)
 target_include_directories(test_sim_firmware PRIVATE ${PROJECT_SOURCE_DIR}/examples/firmware/src)
+# The standard BlueROV2: the preset against vehicles/bluerov2.yaml, and the firmware image
+# uuvtrack_fw_std6's configuration (examples/firmware/src/std6_setup.cpp) against
+# scenarios/bluerov2_std_helix.yaml. Its own executable, as test_sim_firmware.
+uuvtrack_add_test(NAME test_sim_bluerov2_std
+  SOURCES test_bluerov2_std.cpp ${PROJECT_SOURCE_DIR}/examples/firmware/src/std6_setup.cpp
+  LABELS sim
+  LIBS uuvsim_core)
+target_include_directories(test_sim_bluerov2_std PRIVATE ${PROJECT_SOURCE_DIR}/examples/firmware/src)
 
 # The scripts/tune.py tests (tune_spread_deterministic, tune_robust_claim_misses) run the
 # simulator in-process through the Python module: python/CMakeLists.txt registers them.

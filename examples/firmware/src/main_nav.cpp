@@ -24,11 +24,11 @@
 
 #include "heavy_controller.hpp"
 #include "heavy_helix.hpp"
-#include "heavy_report.hpp"
 #include "heavy_step.hpp"
 #include "platform.h"
 #include "run_report.hpp"
 #include "static_instance.hpp"
+#include "thruster_report.hpp"
 #include "trace.h"
 #include "uuvtrack/estimation/presets/bluerov2_nav.hpp"
 #include "uuvtrack/estimation/presets/bluerov2_nav_gain.hpp"
@@ -167,7 +167,8 @@ __attribute__((noinline)) void run(fw_line& line, char tag, Controller& controll
     meter.stop(result.plant, unused);
   }
 
-  fw::heavy::printThrusterSummary(line, tag, errors, controller, saturated, dof_saturated);
+  fw::printThrusterSummary(line, tag, errors, controller, fw::heavy::kSteps, saturated,
+                           dof_saturated);
   using std::sqrt;
   const Scalar n3 = Scalar(3 * (nav.n > 0 ? nav.n : 1));
   fw_line_str(&line, "N ");

@@ -22,11 +22,11 @@
 
 #include "heavy_controller.hpp"
 #include "heavy_helix.hpp"
-#include "heavy_report.hpp"
 #include "heavy_step.hpp"
 #include "platform.h"
 #include "run_report.hpp"
 #include "static_instance.hpp"
+#include "thruster_report.hpp"
 #include "trace.h"
 
 namespace {
@@ -93,7 +93,8 @@ __attribute__((noinline)) void run(fw_line& line, char tag, Controller& controll
     meter.stop(result.plant, unused);
   }
 
-  fw::heavy::printThrusterSummary(line, tag, errors, controller, saturated, dof_saturated);
+  fw::printThrusterSummary(line, tag, errors, controller, fw::heavy::kSteps, saturated,
+                           dof_saturated);
 }
 
 }  // namespace

@@ -1,25 +1,25 @@
 #pragma once
-// The summary line of the 8-thruster examples (main_thrusters.cpp, main_nav.cpp): pose
-// errors, thruster commands sent, saturation and rejected samples, one format for both, as
-// scripts/firmware-ci.sh parses it.
+// The summary line of the thruster examples (main_thrusters.cpp, main_nav.cpp, main_std6.cpp):
+// pose errors, thruster commands sent, saturation and rejected samples, one format for all,
+// as scripts/firmware-ci.sh parses it.
 #include <cstddef>
 #include <cstdint>
+#include <tuple>
+#include <type_traits>
 
-#include "heavy_controller.hpp"
-#include "heavy_helix.hpp"
 #include "run_report.hpp"
 #include "trace.h"
 
 namespace fw {
-namespace heavy {
 
 /// "S<tag> <errors> commands=.. samples=.. per_thruster=a,b,.. thruster_saturated=..
-/// dof_saturated=.. rejected=..", flushed.
+/// dof_saturated=.. rejected=..", flushed; steps: the control steps of the run.
+template <class Controller>
 inline void printThrusterSummary(fw_line& line, char tag, const ErrorStats& errors,
-                                 const Controller& controller, std::uint32_t saturated,
+                                 const Controller& controller, int steps, std::uint32_t saturated,
                                  std::uint32_t dof_saturated) {
-  constexpr int kN = kThrusters;
   const auto& commands = controller.outputStatus().commands;
+  constexpr int kN = static_cast<int>(std::tuple_size<std::decay_t<decltype(commands)>>::value);
   std::uint32_t sent = 0;
   for (std::uint32_t c : commands) sent += c;
   fw_line_str(&line, "S ");
@@ -28,7 +28,7 @@ inline void printThrusterSummary(fw_line& line, char tag, const ErrorStats& erro
   fw_line_str(&line, " commands=");
   fw_line_u32(&line, sent);
   fw_line_str(&line, " samples=");
-  fw_line_u32(&line, static_cast<std::uint32_t>(kN * kSteps));
+  fw_line_u32(&line, static_cast<std::uint32_t>(kN * steps));
   fw_line_str(&line, " per_thruster=");
   for (int i = 0; i < kN; ++i) {
     if (i > 0) fw_line_char(&line, ',');
@@ -43,5 +43,4 @@ inline void printThrusterSummary(fw_line& line, char tag, const ErrorStats& erro
   fw_line_flush(&line);
 }
 
-}  // namespace heavy
 }  // namespace fw
