@@ -205,10 +205,10 @@ compare_image() {
   local image=$1 what=$2 mode=${3:-}
   local name=${1#uuvtrack_}
   local ran="ran"
-  [ "$mode" = --c ] && ran="ran and passed its checks"
+  if [ "$mode" = --c ]; then ran="ran and passed its checks"; fi
   if "$HOST/$image" >"$LOG/host_$name.txt"; then pass "host: $image $ran"
   else fail "host: $image (see $LOG/host_$name.txt)"; fi
-  if python3 examples/firmware/compare_traces.py $mode "$LOG/host_$name.txt" "$LOG/m4_$name.txt"; then
+  if python3 examples/firmware/compare_traces.py ${mode:+"$mode"} "$LOG/host_$name.txt" "$LOG/m4_$name.txt"; then
     pass "trace: $what QEMU matches host within tolerance"
   else fail "trace: $what QEMU vs host"; fi
 }
