@@ -48,10 +48,12 @@ DOC = os.path.join(ROOT, "docs", "results.md")
 DATA = os.path.join(ROOT, "docs", "results")
 
 PAPER_SCENARIOS = ("scenario1", "scenario2")
-# The BlueROV2 Heavy (8 thrusters; bluerov2_fault loses one at 50 s) and the standard BlueROV2
+# The BlueROV2 Heavy (8 thrusters; bluerov2_fault loses one at 50 s, told or not; the *_nav
+# files run the navigation filter) and the standard BlueROV2
 # (6 thrusters, pitch passive). Each table takes a run's thruster count from its summary.
 THRUSTER_SCENARIOS = ("bluerov2_helix", "bluerov2_sine", "bluerov2_station", "bluerov2_fault",
-                      "bluerov2_std_helix", "bluerov2_std_station")
+                      "bluerov2_fault_untold", "bluerov2_helix_nav", "bluerov2_sine_nav",
+                      "bluerov2_station_nav", "bluerov2_std_helix", "bluerov2_std_station")
 MC_SCENARIOS = PAPER_SCENARIOS
 MC_ARGS = ["--runs", "1000", "--seed", "1"]
 # The shard whose per-run records the stored documents keep and --check re-runs.
@@ -300,7 +302,10 @@ def thruster_section(nominal):
     return ("## BlueROV2 Heavy and standard BlueROV2, nominal runs\n\n"
             f"`{cmd}`. The Heavy (vehicles/bluerov2_heavy.yaml) has 8 thrusters, the standard "
             "BlueROV2 (vehicles/bluerov2.yaml) 6 with pitch passive (bluerov2_std_*); bluerov2_fault "
-            "is bluerov2_helix with one thruster dead from 50 s (`faults:`, the controller told). "
+            "is bluerov2_helix with one thruster dead from 50 s (`faults:`, the controller told), "
+            "bluerov2_fault_untold the same fault with the controller not told; the *_nav files "
+            "feed the controllers the navigation filter's estimate from the bluerov2_nav sensor "
+            "suite (`estimator:`) instead of the true state. "
             "Errors are final_max (the largest single-axis error over the last 20 s); "
             "command_fraction is the share of the thrusters x samples thruster commands sent (a dead "
             "thruster's included); \"claims met\" compares the errors with the scenario's `claims:` "

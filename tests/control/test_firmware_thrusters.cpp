@@ -74,6 +74,12 @@ TEST_CASE("Firmware thrusters: the configuration is valid in full", "[control][f
   bad = c;
   bad.controller.ismc.location.alpha1(4) = 0.0f;
   CHECK(std::strcmp(fw::heavy::validate(bad).field, "controller.ismc.location.alpha1") == 0);
+  // The image compiles the filtered rule only: another policy is refused, by name.
+  bad = c;
+  bad.controller.trigger.policy.kind = TriggerPolicy::kConfirmed;
+  CHECK(std::strcmp(fw::heavy::validateTunable(bad).field, "controller.trigger.policy.kind") == 0);
+  bad.controller.trigger.policy.kind = TriggerPolicy::kStatic;
+  CHECK(fw::heavy::validateTunable(bad).ok);
 }
 
 TEST_CASE("Firmware thrusters: float step follows double, the image's build equals the factory",

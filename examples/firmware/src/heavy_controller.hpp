@@ -52,9 +52,12 @@ constexpr int kCurvePoints = 14;
 using Setup = uuvtrack::ThrusterSetup<float, kThrusters, kCurvePoints>;
 // The image's controller: the ISMC law on the general model in front of the eight
 // thrusters (Controller<ThrusterIsmc, ThrusterOutput>); the trigger mode and the saturation
-// method are the setup's, chosen at run time.
+// method are the setup's, chosen at run time. The gates compile the file's trigger rule
+// (filtered) and no other: validateTunable() refuses any other policy.
 using Law = uuvtrack::ThrusterIsmc<float, kThrusters>;
-using Controller = uuvtrack::ThrusterController<Law, kThrusters, kCurvePoints>;
+constexpr uuvtrack::TriggerRuleSet kRules =
+    uuvtrack::kTriggerRules<uuvtrack::TriggerPolicy::kFiltered>;
+using Controller = uuvtrack::ThrusterController<Law, kThrusters, kCurvePoints, kRules>;
 using Model = uuvtrack::GeneralModel<float>;
 using Actuation = uuvtrack::AllocatedActuation<float, kThrusters>;
 using VecN = Controller::Command;

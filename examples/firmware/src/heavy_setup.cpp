@@ -93,6 +93,9 @@ uuvtrack::ValidationResult validateTunable(const Config& c) {
   if (const auto r = uuvtrack::validateFields(used); !r.ok) return prefixed("controller", r);
   const UsedThrusterFields thr{c.thrusters};
   if (const auto r = uuvtrack::validateFields(thr); !r.ok) return prefixed("thrusters", r);
+  if (!Controller::Output::Gate::carries(c.controller.trigger.policy.kind))
+    return uuvtrack::ValidationResult::failure(
+        "controller.trigger.policy.kind", "a rule this image does not compile (filtered only)");
   return uuvtrack::ValidationResult::success();
 }
 

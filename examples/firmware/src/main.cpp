@@ -43,8 +43,11 @@ using fw::Vec6;
 
 // E and D are both DualLoopIsmc behind the six-channel output (D time-triggered): one Controller
 // type underneath, so run() and the step path are compiled once for both.
-using Edlismc = uuvtrack::StaticController<Scalar, uuvtrack::ControllerKind::kEdlismc>;
-using Dlismc = uuvtrack::StaticController<Scalar, uuvtrack::ControllerKind::kDlismc>;
+// The gates compile the default's trigger rule (confirmed) and no other.
+constexpr uuvtrack::TriggerRuleSet kRules =
+    uuvtrack::kTriggerRules<uuvtrack::TriggerPolicy::kConfirmed>;
+using Edlismc = uuvtrack::StaticController<Scalar, uuvtrack::ControllerKind::kEdlismc, kRules>;
+using Dlismc = uuvtrack::StaticController<Scalar, uuvtrack::ControllerKind::kDlismc, kRules>;
 using DualLoop = Edlismc::Base;
 static_assert(std::is_same<DualLoop, Dlismc::Base>::value, "E and D share the step path");
 
@@ -81,7 +84,7 @@ template <class C>
 __attribute__((noinline)) C* setup(fw_line& line, fw::StaticInstance<C>& slot) {
   const uuvtrack::ControllerParams<Scalar> params =
       uuvtrack::defaultControllerParams<Scalar>(C::kKind);
-  const uuvtrack::ValidationResult valid = uuvtrack::validate(params);
+  const uuvtrack::ValidationResult valid = C::validate(params);
   if (!valid.ok) {
     fw_line_str(&line, "E invalid parameter ");
     fw_line_str(&line, valid.field);

@@ -36,7 +36,10 @@ constexpr int kThrusters = 6;
 constexpr int kCurvePoints = 14;
 using Setup = uuvtrack::ThrusterSetup<float, kThrusters, kCurvePoints>;
 using Law = uuvtrack::ThrusterIsmc<float, kThrusters>;
-using Controller = uuvtrack::ThrusterController<Law, kThrusters, kCurvePoints>;
+// The gates compile the file's trigger rule (filtered) and no other.
+constexpr uuvtrack::TriggerRuleSet kRules =
+    uuvtrack::kTriggerRules<uuvtrack::TriggerPolicy::kFiltered>;
+using Controller = uuvtrack::ThrusterController<Law, kThrusters, kCurvePoints, kRules>;
 using Model = uuvtrack::GeneralModel<float>;
 using Actuation = uuvtrack::AllocatedActuation<float, kThrusters>;
 using VecN = Controller::Command;

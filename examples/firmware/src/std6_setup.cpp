@@ -16,14 +16,15 @@ Config defaultConfig() {
   Config c{uuvtrack::ControllerParams<float>{}, uuvtrack::bluerov2Std<float>(),
            uuvtrack::makeThrusterSetup(uuvtrack::bluerov2StdThrusters<float>(),
                                        uuvtrack::t200At16V<float>())};
-  // vehicles/bluerov2.yaml `controllers.edlismc` (the Heavy's set, not retuned).
+  // vehicles/bluerov2.yaml `controllers.edlismc` (searched for this vehicle,
+  // docs/lab/bluerov2-gains.md).
   static constexpr float kGains[6][6] = {
       {1.9f, 1.9f, 1.9f, 13.0f, 13.0f, 13.0f},            // location alpha1
-      {0.456f, 0.456f, 0.456f, 10.304f, 3.904f, 4.647f},  // location alpha2
-      {1.5f, 1.5f, 1.5f, 1.561f, 2.225f, 1.108f},         // location eps
+      {0.456f, 0.456f, 0.456f, 10.3f, 3.904f, 4.647f},    // location alpha2
+      {1.5f, 1.5f, 1.5f, 1.973f, 2.225f, 1.108f},         // location eps
       {1.0f, 1.0f, 1.0f, 1.0f, 1.0f, 1.0f},               // speed alpha1
-      {2.963f, 3.135f, 3.565f, 4.256f, 2.318f, 2.817f},   // speed alpha2
-      {1.088f, 1.398f, 1.331f, 6.349f, 6.519f, 5.998f}};  // speed eps
+      {2.7f, 2.856f, 3.248f, 3.947f, 2.318f, 2.533f},     // speed alpha2
+      {1.088f, 1.398f, 1.331f, 6.349f, 6.519f, 5.967f}};  // speed eps
   using Gains = Eigen::Map<const uuvtrack::Vector6<float>>;
   uuvtrack::DualLoopIsmcParams<float>& g = c.controller.ismc;
   g.location.alpha1 = Gains(kGains[0]);
@@ -35,12 +36,12 @@ Config defaultConfig() {
   g.coupling = uuvtrack::CouplingAcceleration::kMeasured;  // the file's `coupling: measured`
   // trigger.min_interval: 0, ControllerParams' default (the file's).
   c.controller.trigger.policy.kind = uuvtrack::TriggerPolicy::kFiltered;
-  c.controller.trigger.policy.filter_time_constant = 0.034f;
+  c.controller.trigger.policy.filter_time_constant = 0.02355f;
   c.thrusters.actuated = uuvtrack::bluerov2StdActuated();  // `actuated: {theta: false}`
   c.thrusters.allocation = uuvtrack::SaturationMethod::kScale;
   c.thrusters.trigger = uuvtrack::ThrusterTrigger::kPerThruster;
-  c.thrusters.sigma = 0.02f;
-  c.thrusters.xi = 0.731f;
+  c.thrusters.sigma = 0.01f;
+  c.thrusters.xi = 0.911f;
   return c;
 }
 

@@ -171,7 +171,7 @@ class Allocator {
   /// stuck thrusters' B u_stuck [N, N m].
   Vec6 force(const VecN& u) const {
     const Vec6 f = B_ * health_.cwiseProduct(u);
-    return stuck_any_ ? Vec6(f + stuck_force_) : f;
+    return stuck_any_ ? Vec6(f + stuckForce()) : f;
   }
   /// 1 / (|A|_F |A^-1|_F) of A = B_a W^-1 B_a^T: at most the ratio of its smallest to its
   /// largest eigenvalue and at least a sixth of it (0 when A is singular). Its square root
@@ -221,7 +221,7 @@ class Allocator {
   /// redistribution code (firmware that fixes the method at compile time links only this).
   Result allocateScaled(const Vec6& tau, bool scale = true) const {
     Result r;
-    const VecN u0 = P_ * (stuck_any_ ? Vec6(tau - stuck_force_) : tau);
+    const VecN u0 = P_ * (stuck_any_ ? Vec6(tau - stuckForce()) : tau);
     r.saturated = !withinLimits(u0);
     if (!r.saturated || !scale) {
       r.u = u0;
@@ -242,7 +242,7 @@ class Allocator {
     if (!r.saturated || method != SaturationMethod::kRedistribute) return r;
 
     // Redistributed pseudo-inverse (force() below includes the stuck thrusters' force).
-    const VecN u0 = P_ * (stuck_any_ ? Vec6(tau - stuck_force_) : tau);  // as in allocateScaled()
+    const VecN u0 = P_ * (stuck_any_ ? Vec6(tau - stuckForce()) : tau);  // as in allocateScaled()
     std::array<bool, N> fixed{};
     VecN u = u0;
     int rounds = 0;
@@ -296,8 +296,10 @@ class Allocator {
   void setStuckThrust(int i, Scalar thrust) {
     stuck_(i) = thrust;
     stuck_any_ = !stuck_.isZero(Scalar(0));
-    stuck_force_ = B_ * stuck_;
   }
+  /// B u_stuck, formed where it is used (an allocator is kept small: it sits in the
+  /// validation's stack frame; only a vehicle with a stuck thruster pays the product).
+  Vec6 stuckForce() const { return B_ * stuck_; }
 
   /// P = Winv B_a^T (B_a Winv B_a^T + lambda I)^-1, lambda = rel * trace / 6 (rel = 0:
   /// exact), the passive rows of B zeroed and their diagonal entries padded (file comment).
@@ -333,14 +335,13 @@ class Allocator {
 
   MatB B_;
   VecN winv_, fwd_, rev_, health_;
-  VecN stuck_ = VecN::Zero();        ///< thrust held by each stuck thruster [N]
-  Vec6 stuck_force_ = Vec6::Zero();  ///< B stuck_ [N, N m]
-  bool stuck_any_ = false;
+  VecN stuck_ = VecN::Zero();  ///< thrust held by each stuck thruster [N]
   Vec6 sel_;
   MatP P_;
   Scalar conditioning_ = Scalar(0);
   bool ok_ = false;
   bool full_rank_ = false;
+  bool stuck_any_ = false;  ///< some thruster is stuck at a non-zero thrust
 };
 
 }  // namespace uuvtrack
