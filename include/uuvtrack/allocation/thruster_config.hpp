@@ -14,11 +14,12 @@
 
 namespace uuvtrack {
 
-/// Geometry of one thruster.
+/// Geometry of one thruster: position r_i and thrust direction d_i.
+/// Members are documented in describe() (docs/parameters.md): x y z, dx dy dz.
 template <class Scalar>
 struct ThrusterGeometry {
-  Vector3<Scalar> position = Vector3<Scalar>::Zero();    ///< r_i from the CO [m], body axes
-  Vector3<Scalar> direction = Vector3<Scalar>::UnitX();  ///< d_i: thrust of u_i > 0
+  Vector3<Scalar> position = Vector3<Scalar>::Zero();
+  Vector3<Scalar> direction = Vector3<Scalar>::UnitX();
 
   template <class Self, class V>
   static void describe(Self& t, V& v) {
@@ -26,9 +27,12 @@ struct ThrusterGeometry {
     v.number("x", t.position(0), magnitude("m", "position x (forward) from the CO", kLen));
     v.number("y", t.position(1), magnitude("m", "position y (starboard) from the CO", kLen));
     v.number("z", t.position(2), magnitude("m", "position z (down) from the CO", kLen));
-    v.number("dx", t.direction(0), magnitude("-", "thrust direction x (normalised in B)", kLen));
-    v.number("dy", t.direction(1), magnitude("-", "thrust direction y (normalised in B)", kLen));
-    v.number("dz", t.direction(2), magnitude("-", "thrust direction z (normalised in B)", kLen));
+    v.number("dx", t.direction(0),
+             magnitude("-", "direction x of the thrust of u_i > 0 (normalised in B)", kLen));
+    v.number("dy", t.direction(1),
+             magnitude("-", "direction y of the thrust of u_i > 0 (normalised in B)", kLen));
+    v.number("dz", t.direction(2),
+             magnitude("-", "direction z of the thrust of u_i > 0 (normalised in B)", kLen));
   }
 };
 

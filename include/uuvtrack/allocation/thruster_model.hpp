@@ -21,11 +21,12 @@
 namespace uuvtrack {
 
 /// One point of a thrust curve.
+/// Members are documented in describe() (docs/parameters.md).
 template <class Scalar_>
 struct ThrustCurvePoint {
   using Scalar = Scalar_;
-  Scalar command = Scalar(0);  ///< command (table units)
-  Scalar thrust = Scalar(0);   ///< thrust [N]
+  Scalar command = Scalar(0);
+  Scalar thrust = Scalar(0);
 
   template <class Self, class V>
   static void describe(Self& p, V& v) {
@@ -36,30 +37,33 @@ struct ThrustCurvePoint {
 };
 
 /// Parameters of one thruster with a thrust curve of at most K points.
+/// Members are documented in describe() (docs/parameters.md).
 template <class Scalar_, int K_>
 struct ThrusterModelParams {
   using Scalar = Scalar_;
   static constexpr int K = K_;
   static_assert(K >= 2 && K <= 16, "a thrust curve has 2 to 16 points");
-  std::array<ThrustCurvePoint<Scalar>, K> curve{};  ///< commands strictly increasing
-  int points = K;                                   ///< points of `curve` in use, 2..K
-  bool reversed = false;                            ///< curve mirrored about neutral
-  Scalar neutral = Scalar(0);                       ///< command of zero thrust, c_0 (e.g. 1500 us)
-  Scalar dead_band = Scalar(0);                     ///< |c - c_0| <= dead_band gives zero thrust
-  Scalar forward_limit = Scalar(0);                 ///< largest forward thrust [N] (> 0)
-  Scalar reverse_limit = Scalar(0);                 ///< largest reverse thrust magnitude [N] (> 0)
-  Scalar time_constant = Scalar(0);                 ///< spin-up time constant [s] (0: no lag)
+  std::array<ThrustCurvePoint<Scalar>, K> curve{};
+  int points = K;  ///< the curve's length: curve[0 .. points-1] are in use
+  bool reversed = false;
+  Scalar neutral = Scalar(0);
+  Scalar dead_band = Scalar(0);
+  Scalar forward_limit = Scalar(0);
+  Scalar reverse_limit = Scalar(0);
+  Scalar time_constant = Scalar(0);
 
   template <class Self, class V>
   static void describe(Self& p, V& v) {
     const Scalar kForce(1e7);
     v.sectionList(UUVTRACK_NVP(p, curve), p.points,
-                  "thrust curve: {command, thrust} points, commands rising");
+                  "thrust curve: at least two {command, thrust} points, commands strictly rising");
     v.flag(UUVTRACK_NVP(p, reversed),
            "the propeller pushes the other way: the curve mirrored about neutral");
-    v.number(UUVTRACK_NVP(p, neutral), magnitude("-", "command of zero thrust", Scalar(1e6)));
-    v.number(UUVTRACK_NVP(p, dead_band),
-             nonNegative("-", "half width of the zero-thrust band around neutral", Scalar(1e6)));
+    v.number(UUVTRACK_NVP(p, neutral),
+             magnitude("-", "command of zero thrust c_0 (e.g. 1500 us)", Scalar(1e6)));
+    v.number(
+        UUVTRACK_NVP(p, dead_band),
+        nonNegative("-", "half width of the zero-thrust band |c - c_0| <= dead_band", Scalar(1e6)));
     v.number(UUVTRACK_NVP(p, forward_limit), positive("N", "largest forward thrust", kForce));
     v.number(UUVTRACK_NVP(p, reverse_limit),
              positive("N", "largest reverse thrust (magnitude)", kForce));

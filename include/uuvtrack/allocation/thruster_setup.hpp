@@ -37,16 +37,18 @@ inline constexpr EnumTable<ThrusterTrigger, 2> kThrusterTriggerNames = {{
 }};
 
 /// One thruster: where it is, where it pushes, and its own model.
+/// Members are documented in describe() (docs/parameters.md).
 template <class Scalar_, int K_>
 struct Thruster {
   using Scalar = Scalar_;
-  ThrusterGeometry<Scalar> geometry;      ///< position and direction (x y z dx dy dz)
-  ThrusterModelParams<Scalar, K_> model;  ///< curve, dead band, limits, lag, reversed
+  ThrusterGeometry<Scalar> geometry;
+  ThrusterModelParams<Scalar, K_> model;
 
   template <class Self, class V>
   static void describe(Self& t, V& v) {
     v.inlined(UUVTRACK_NVP(t, geometry), "position and thrust direction");
-    v.section(UUVTRACK_NVP(t, model), "this thruster's model");
+    v.section(UUVTRACK_NVP(t, model),
+              "this thruster's model: curve, dead band, limits, lag, reversed");
   }
 };
 
@@ -76,6 +78,7 @@ struct ActuatedDofs {
 };
 
 /// At most N thrusters (count of them present) with thrust curves of at most K points.
+/// Members are documented in describe() (docs/parameters.md).
 template <class Scalar_, int N_, int K_>
 struct ThrusterSetup {
   using Scalar = Scalar_;
@@ -85,15 +88,13 @@ struct ThrusterSetup {
   using VecN = Eigen::Matrix<Scalar, N, 1>;
   using MatB = Eigen::Matrix<Scalar, 6, N>;
 
-  std::array<Thruster<Scalar, K>, N> thrusters{};           ///< the first `count` are present
-  int count = N;                                            ///< thrusters present, 1..N
-  ActuatedDofs actuated;                                    ///< the DoFs the allocation produces
-  SaturationMethod allocation = SaturationMethod::kScale;   ///< how limits are met
-  ThrusterTrigger trigger = ThrusterTrigger::kPerThruster;  ///< what the event trigger gates
-  /// Per-thruster gate thresholds (trigger per_thruster): an event when
-  /// |u_i - u_held,i| >= sigma |u_i| + xi, the rule of eq. (39) on each thruster's thrust.
-  Scalar sigma = Scalar(0.1);  ///< relative threshold [-]
-  Scalar xi = Scalar(1);       ///< absolute threshold [N]
+  std::array<Thruster<Scalar, K>, N> thrusters{};
+  int count = N;  ///< the list's length: thrusters[0 .. count-1] are present
+  ActuatedDofs actuated;
+  SaturationMethod allocation = SaturationMethod::kScale;
+  ThrusterTrigger trigger = ThrusterTrigger::kPerThruster;
+  Scalar sigma = Scalar(0.1);
+  Scalar xi = Scalar(1);
 
   Thruster<Scalar, K>& operator[](int i) { return thrusters[static_cast<std::size_t>(i)]; }
   const Thruster<Scalar, K>& operator[](int i) const {
@@ -134,7 +135,8 @@ struct ThrusterSetup {
 
   template <class Self, class V>
   static void describe(Self& s, V& v) {
-    v.sectionList("list", s.thrusters, s.count, "each thruster: x y z, dx dy dz and its `model`");
+    v.sectionList("list", s.thrusters, s.count,
+                  "each thruster (at least one): x y z, dx dy dz and its `model`");
     v.section(UUVTRACK_NVP(s, actuated),
               "the DoFs the thrusters act on (false: passive, left to the vehicle)");
     v.choice(UUVTRACK_NVP(s, allocation), kSaturationMethodNames,
@@ -143,10 +145,14 @@ struct ThrusterSetup {
              "what the event trigger gates (edlismc)");
     // Read by the per-thruster gate only (per_dof takes the controller's trigger thresholds).
     if (s.trigger == ThrusterTrigger::kPerThruster || kVisitsOptional<V>) {
-      v.number(UUVTRACK_NVP(s, sigma), halfOpen("-", "per-thruster relative trigger threshold",
-                                                Scalar(0), Scalar(1), true));
+      v.number(UUVTRACK_NVP(s, sigma),
+               halfOpen("-",
+                        "per-thruster relative trigger threshold: an event when "
+                        "|u_i - u_held,i| >= sigma |u_i| + xi, eq. (39) on each thrust",
+                        Scalar(0), Scalar(1), true));
       v.number(UUVTRACK_NVP(s, xi),
-               nonNegative("N", "per-thruster absolute trigger threshold", Scalar(1e6)));
+               nonNegative("N", "per-thruster absolute trigger threshold, eq. (39) on each thrust",
+                           Scalar(1e6)));
     }
   }
 };

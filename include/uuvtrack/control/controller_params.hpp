@@ -35,12 +35,13 @@ constexpr Scalar kMaxGain = Scalar(1e12);
 /// S = alpha1 e + h, h_dot = alpha2 e, h(0) = -alpha1 e(0); reaching term eps sat(S).
 /// The loop on its own has unit constants; the shipped gains of the two loops are the member
 /// initializers of DualLoopIsmcParams.
+/// Members are documented in describe() (docs/parameters.md).
 template <class Scalar_>
 struct IsmcLoopParams {
   using Scalar = Scalar_;
-  Vector6<Scalar> alpha1 = Vector6<Scalar>::Ones();  ///< surface slope [-], eq. (9)-(14)/(26)-(31)
-  Vector6<Scalar> alpha2 = Vector6<Scalar>::Ones();  ///< integral weight [1/s], same eqs.
-  Vector6<Scalar> eps = Vector6<Scalar>::Ones();     ///< reaching rate [1/s], eq. (15)-(16)
+  Vector6<Scalar> alpha1 = Vector6<Scalar>::Ones();
+  Vector6<Scalar> alpha2 = Vector6<Scalar>::Ones();
+  Vector6<Scalar> eps = Vector6<Scalar>::Ones();
 
   template <class Self, class V>
   static void describe(Self& p, V& v) {
@@ -97,24 +98,22 @@ inline constexpr EnumTable<AntiWindup, 2> kAntiWindupNames = {{
 /// are the shipped default, tuned for the 0.1 s sampled loop against the Monte-Carlo set
 /// (docs/lab/tuning.md); the paper's Table 2 is the preset table2ControllerParams().
 /// alpha2 = alpha1 K with K the loop's rate [1/s]; per axis u v w p q r (or x y z phi theta psi).
+/// The speed loop's rotational rates are near d2/I: the rotational time constant is shorter
+/// than the period, so the sampled rate loop has to move most of the way in one sample
+/// (docs/equations.md C-8). The default leaves the m0 zG terms out of the speed loop
+/// (`coupling`, docs/equations.md D-6); table2 keeps them.
+/// Members are documented in describe() (docs/parameters.md).
 template <class Scalar_>
 struct DualLoopIsmcParams {
   using Scalar = Scalar_;
-  /// x y z phi theta psi, eq. (9)-(23).
   IsmcLoopParams<Scalar> location{vec6<Scalar>(1.28, 1.28, 1.28, 4.81, 4.81, 3.69),
                                   vec6<Scalar>(0.2176, 0.2176, 0.2176, 11.3997, 7.9846, 6.1254),
                                   vec6<Scalar>(1.44, 1.44, 0.8, 2.31, 1.32, 1.33)};
-  /// u v w p q r, eq. (26)-(38). The rotational rates near d2/I: the rotational time constant
-  /// is shorter than the period, so the sampled rate loop has to move most of the way in one
-  /// sample (docs/equations.md C-8).
   IsmcLoopParams<Scalar> speed{vec6<Scalar>(3.89, 3.89, 3.89, 13.9, 12.8, 12.8),
                                vec6<Scalar>(2.89027, 2.89027, 1.167, 590.75, 544, 544),
                                vec6<Scalar>(2, 2, 2, 1.68, 1.46, 1.02)};
-  /// Divide the roll row by (1 + K_Q/K_T) (model-based inverse of the actuation, E-2.3).
-  /// The paper's eq. (36) does not, leaving the reaction torque to the sliding term.
   bool compensate_reaction_torque = true;
   NuDotDesiredSource nu_d_dot = NuDotDesiredSource::kAnalytic;
-  /// The m0 zG terms left out of the speed loop (docs/equations.md D-6); table2 keeps them.
   CouplingAcceleration coupling = CouplingAcceleration::kNone;
   AntiWindup anti_windup = AntiWindup::kNone;
 
@@ -123,7 +122,8 @@ struct DualLoopIsmcParams {
     v.section(UUVTRACK_NVP(p, location), "location loop (x y z phi theta psi), eq. (9)-(23)");
     v.section(UUVTRACK_NVP(p, speed), "speed loop (u v w p q r), eq. (26)-(38)");
     v.flag(UUVTRACK_NVP(p, compensate_reaction_torque),
-           "divide the roll row by (1 + KQ/KT), docs/equations.md E-2.3 (eq. (36) does not)");
+           "divide the roll row by (1 + KQ/KT), the model's inverse of the actuation, "
+           "docs/equations.md E-2.3 (eq. (36) leaves the reaction torque to the sliding term)");
     v.choice(UUVTRACK_NVP(p, nu_d_dot), kNuDotDesiredSourceNames,
              "source of the virtual acceleration, eq. (33)-(38)");
     v.choice(UUVTRACK_NVP(p, coupling), kCouplingAccelerationNames,
@@ -137,15 +137,16 @@ struct DualLoopIsmcParams {
 /// |tau_i(t_k) - tau_i(t)| >= sigma_i |tau_i(t)| + xi_i. The member initializers are the
 /// shipped default (the confirmed rule with limit events, docs/equations.md T-3a, T-5); Table 2
 /// of the paper (sigma 0.01, xi 10, the static rule) is the preset table2ControllerParams().
+/// The default's xi on the moments is far below Table 2's: xi = 10 N m there would allow
+/// about 0.05 rad/s of rate error (docs/equations.md E-3).
+/// Members are documented in describe() (docs/parameters.md).
 template <class Scalar_>
 struct EventTriggerParams {
   using Scalar = Scalar_;
-  Vector6<Scalar> sigma = vec6<Scalar>(0.03, 0.02);  ///< relative threshold [-], eq. (39)
-  /// Absolute threshold [N, N m], eq. (39); Table 2's xi = 10 on the moments would allow
-  /// 0.05 rad/s of rate error (docs/equations.md E-3).
+  Vector6<Scalar> sigma = vec6<Scalar>(0.03, 0.02);
   Vector6<Scalar> xi = vec6<Scalar>(7.33, 7.33, 4.68, 0.681, 0.71, 0.8);
-  Scalar min_interval = Scalar(0);     ///< minimum inter-event time per channel [s] (0: one period)
-  TriggerPolicyParams<Scalar> policy;  ///< the rule: static (paper), dynamic, filtered or confirmed
+  Scalar min_interval = Scalar(0);
+  TriggerPolicyParams<Scalar> policy;
 
   template <class Self, class V>
   static void describe(Self& p, V& v) {
@@ -175,12 +176,13 @@ struct EventTriggerParams {
 /// Single-loop PID on the pose error, tau = J(eta)^T u_eta (Sec. 5.1, [28]). The paper gives
 /// no gains; the member initializers were found by scripts/tune_baselines.py against the
 /// nominal claims of both paper scenarios (docs/equations.md E-5).
+/// Members are documented in describe() (docs/parameters.md).
 template <class Scalar_>
 struct PidParams {
   using Scalar = Scalar_;
-  Vector6<Scalar> kp = vec6<Scalar>(2110.0, 535.0);  ///< [N/m, N m/rad]
-  Vector6<Scalar> ki = vec6<Scalar>(353.0, 2490.0);  ///< [N/(m s), N m/(rad s)]
-  Vector6<Scalar> kd = vec6<Scalar>(753.0, 34.6);    ///< [N s/m, N m s/rad]
+  Vector6<Scalar> kp = vec6<Scalar>(2110.0, 535.0);
+  Vector6<Scalar> ki = vec6<Scalar>(353.0, 2490.0);
+  Vector6<Scalar> kd = vec6<Scalar>(753.0, 34.6);
 
   template <class Self, class V>
   static void describe(Self& p, V& v) {
@@ -195,13 +197,14 @@ struct PidParams {
 
 /// Dual-loop PID (Sec. 5.1, [29]): location PI to nu_d, speed PI to tau. Gains as for
 /// PidParams: scripts/tune_baselines.py (the paper gives none).
+/// Members are documented in describe() (docs/parameters.md).
 template <class Scalar_>
 struct DualLoopPidParams {
   using Scalar = Scalar_;
-  Vector6<Scalar> kp_location = vec6<Scalar>(0.204, 2.49);      ///< [1/s]
-  Vector6<Scalar> ki_location = vec6<Scalar>(0.0136, 0.00866);  ///< [1/s^2]
-  Vector6<Scalar> kp_speed = vec6<Scalar>(1420.0, 65.5);        ///< [N s/m, N m s/rad]
-  Vector6<Scalar> ki_speed = vec6<Scalar>(8610.0, 494.0);       ///< [N/m, N m/rad]
+  Vector6<Scalar> kp_location = vec6<Scalar>(0.204, 2.49);
+  Vector6<Scalar> ki_location = vec6<Scalar>(0.0136, 0.00866);
+  Vector6<Scalar> kp_speed = vec6<Scalar>(1420.0, 65.5);
+  Vector6<Scalar> ki_speed = vec6<Scalar>(8610.0, 494.0);
 
   template <class Self, class V>
   static void describe(Self& p, V& v) {
@@ -234,18 +237,19 @@ constexpr ControllerSections sectionsUsedBy(ControllerKind kind) {
 /// Everything one controller instance needs. `ControllerParams<S>{}` is the shipped default
 /// (every section filled, `kind` selects which one runs); named presets are functions that
 /// return one (controller_presets.hpp: table2ControllerParams, the paper's Table 2).
+/// Members are documented in describe() (docs/parameters.md).
 template <class Scalar_>
 struct ControllerParams {
   using Scalar = Scalar_;
   ControllerKind kind = ControllerKind::kEdlismc;
-  Scalar period = Scalar(0.1);          ///< control period T [s], Sec. 5.1
-  Scalar tau_max = Scalar(200);         ///< thrust limit per channel [N, N m], Sec. 5.1
-  Scalar cos_theta_min = Scalar(1e-3);  ///< gimbal-lock guard on |cos theta| [-]
-  VehicleParams<Scalar> model;          ///< the controller's model of the vehicle
-  DualLoopIsmcParams<Scalar> ismc;      ///< used by kEdlismc and kDlismc
-  EventTriggerParams<Scalar> trigger;   ///< used by kEdlismc
-  PidParams<Scalar> pid;                ///< used by kPid
-  DualLoopPidParams<Scalar> dlpid;      ///< used by kDlpid
+  Scalar period = Scalar(0.1);
+  Scalar tau_max = Scalar(200);
+  Scalar cos_theta_min = Scalar(1e-3);
+  VehicleParams<Scalar> model;
+  DualLoopIsmcParams<Scalar> ismc;
+  EventTriggerParams<Scalar> trigger;
+  PidParams<Scalar> pid;
+  DualLoopPidParams<Scalar> dlpid;
 
   /// Every section, whatever the kind (so that validate() accepts a kind switched later).
   /// `kind` is the tag that chooses the law; it is copied, not described.

@@ -69,29 +69,20 @@ inline constexpr EnumTable<CoriolisForm, 2> kCoriolisFormNames = {{
 /// Parameters of GeneralModel. SI units, body axes x forward, y starboard, z down, origin
 /// the CO. The defaults are a neutral 1-kg body (unit inertias, no added mass, no damping):
 /// a vehicle is a complete set, e.g. a preset in dynamics/presets/.
+/// Members are documented in describe() (docs/parameters.md).
 template <class Scalar_>
 struct GeneralVehicleParams {
   using Scalar = Scalar_;
-  Scalar m = Scalar(1);  ///< rigid-body mass [kg]
-  /// Weight W [N]. Fossen has W = m g; it is a parameter of its own because published sets
-  /// list mass and weight separately and they need not agree (e.g. a mass that includes
-  /// entrained water, or a weight measured in air without ballast): the preset says which.
+  Scalar m = Scalar(1);
   Scalar W = Scalar(9.81);
-  Scalar B = Scalar(9.81);                                ///< buoyancy force [N] (rho g volume)
-  Scalar xg = Scalar(0), yg = Scalar(0), zg = Scalar(0);  ///< centre of gravity r_g [m]
-  Scalar xb = Scalar(0), yb = Scalar(0), zb = Scalar(0);  ///< centre of buoyancy r_b [m]
-  /// Inertia tensor I_b about the CO [kg m^2] (I_b = I_g - m S(r_g)^2, Fossen 2011 eq. (3.37)
-  /// reading), products of inertia with Fossen's sign: I_b = [Ix -Ixy -Ixz; ...].
+  Scalar B = Scalar(9.81);
+  Scalar xg = Scalar(0), yg = Scalar(0), zg = Scalar(0);
+  Scalar xb = Scalar(0), yb = Scalar(0), zb = Scalar(0);
   Scalar Ix = Scalar(1), Iy = Scalar(1), Iz = Scalar(1);
   Scalar Ixy = Scalar(0), Ixz = Scalar(0), Iyz = Scalar(0);
-  /// Added mass M_A [kg, kg m, kg m^2] (symmetric; M_A = -[X_udot X_vdot ...], Fossen 2011
-  /// sec. 6.3.1, i.e. positive diagonal).
   Matrix6Rows<Scalar> added_mass;
-  /// Linear damping diagonal [N s/m, N m s] (D_lin = diag(-X_u, -Y_v, ..., -N_r)).
   Vector6<Scalar> linear_damping = Vector6<Scalar>::Zero();
-  /// Off-diagonal (or extra) linear damping, added to diag(linear_damping): full D_lin.
   Matrix6Rows<Scalar> linear_damping_coupling;
-  /// Quadratic damping diagonal [N s^2/m^2, N m s^2]: D_quad |nu| per axis.
   Vector6<Scalar> quadratic_damping = Vector6<Scalar>::Zero();
   CoriolisForm coriolis_form = CoriolisForm::kM2c;
 
@@ -110,8 +101,10 @@ struct GeneralVehicleParams {
   static void describe(Self& p, V& v) {
     const Scalar kMass(1e6), kLen(100), kDamping(1e7);
     v.number(UUVTRACK_NVP(p, m), positive("kg", "rigid-body mass", kMass));
-    v.number(UUVTRACK_NVP(p, W),
-             nonNegative("N", "weight (m g, unless the source says otherwise)", Scalar(1e8)));
+    v.number(UUVTRACK_NVP(p, W), nonNegative("N",
+                                             "weight, its own parameter: a published set's need "
+                                             "not be m g (entrained water, weighed in air)",
+                                             Scalar(1e8)));
     v.number(UUVTRACK_NVP(p, B), nonNegative("N", "buoyancy force rho g V", Scalar(1e8)));
     v.number(UUVTRACK_NVP(p, xg), magnitude("m", "centre of gravity x (forward)", kLen));
     v.number(UUVTRACK_NVP(p, yg), magnitude("m", "centre of gravity y (starboard)", kLen));
@@ -119,22 +112,35 @@ struct GeneralVehicleParams {
     v.number(UUVTRACK_NVP(p, xb), magnitude("m", "centre of buoyancy x (forward)", kLen));
     v.number(UUVTRACK_NVP(p, yb), magnitude("m", "centre of buoyancy y (starboard)", kLen));
     v.number(UUVTRACK_NVP(p, zb), magnitude("m", "centre of buoyancy z (down)", kLen));
-    v.number(UUVTRACK_NVP(p, Ix), positive("kg m^2", "inertia about the CO, x", kMass));
-    v.number(UUVTRACK_NVP(p, Iy), positive("kg m^2", "inertia about the CO, y", kMass));
-    v.number(UUVTRACK_NVP(p, Iz), positive("kg m^2", "inertia about the CO, z", kMass));
+    v.number(
+        UUVTRACK_NVP(p, Ix),
+        positive("kg m^2", "inertia about the CO, x (I_b = I_g - m S(r_g)^2, Fossen eq. (3.37))",
+                 kMass));
+    v.number(
+        UUVTRACK_NVP(p, Iy),
+        positive("kg m^2", "inertia about the CO, y (I_b = I_g - m S(r_g)^2, Fossen eq. (3.37))",
+                 kMass));
+    v.number(
+        UUVTRACK_NVP(p, Iz),
+        positive("kg m^2", "inertia about the CO, z (I_b = I_g - m S(r_g)^2, Fossen eq. (3.37))",
+                 kMass));
     v.number(UUVTRACK_NVP(p, Ixy),
              magnitude("kg m^2", "product of inertia (I_b(0,1) = -Ixy)", kMass));
     v.number(UUVTRACK_NVP(p, Ixz),
              magnitude("kg m^2", "product of inertia (I_b(0,2) = -Ixz)", kMass));
     v.number(UUVTRACK_NVP(p, Iyz),
              magnitude("kg m^2", "product of inertia (I_b(1,2) = -Iyz)", kMass));
-    v.section(UUVTRACK_NVP(p, added_mass), "added mass M_A, symmetric 6x6, Fossen 2011 sec. 6.3.1");
+    v.section(UUVTRACK_NVP(p, added_mass),
+              "added mass M_A = -[X_udot X_vdot ...] (kg, kg m, kg m^2), symmetric 6x6 with a "
+              "positive diagonal, Fossen 2011 sec. 6.3.1");
     v.vector(UUVTRACK_NVP(p, linear_damping),
-             nonNegative("N s/m, N m s", "linear damping diagonal", kDamping));
+             nonNegative("N s/m, N m s",
+                         "linear damping diagonal, D_lin = diag(-X_u, -Y_v, ..., -N_r)", kDamping));
     v.section(UUVTRACK_NVP(p, linear_damping_coupling),
-              "linear damping added to the diagonal (full D_lin)");
+              "off-diagonal (or extra) linear damping added to the diagonal (full D_lin)");
     v.vector(UUVTRACK_NVP(p, quadratic_damping),
-             nonNegative("N s^2/m^2, N m s^2", "quadratic damping diagonal", kDamping));
+             nonNegative("N s^2/m^2, N m s^2", "quadratic damping diagonal: D_quad |nu| per axis",
+                         kDamping));
     v.choice(UUVTRACK_NVP(p, coriolis_form), kCoriolisFormNames,
              "parametrisation of C(nu), Fossen 2011 sec. 3.3.1 and 6.3.1");
   }

@@ -44,29 +44,28 @@ inline constexpr EnumTable<SwayRollCoupling, 2> kSwayRollCouplingNames = {{
 /// Parameters of the model of eq. (6). Defaults are Table 1 of Ju et al. 2025. The thrust
 /// limit is not a model parameter: it belongs to the actuators (ControllerParams::tau_max,
 /// and the scenario's `thrust_limit` for the simulated plant).
+/// Members are documented in describe() (docs/parameters.md).
 template <class Scalar_>
 struct VehicleParams {
   using Scalar = Scalar_;
-  Scalar m0 = Scalar(125);    ///< mass incl. added mass [kg], Table 1
-  Scalar zG = Scalar(0.05);   ///< z of the centre of gravity below the CO [m], Table 1
-  Scalar g = Scalar(9.81);    ///< gravitational acceleration [m/s^2], Table 1
-  Scalar Ixx = Scalar(4.63);  ///< roll inertia [kg m^2], Table 1
-  Scalar Iyy = Scalar(4.63);  ///< pitch inertia [kg m^2], Table 1
-  Scalar Izz = Scalar(4.63);  ///< yaw inertia [kg m^2], Table 1
-  Scalar Ip = Scalar(4.63);   ///< gyroscopic coefficient I_p (= I_x) [kg m^2], eq. (6)
-  Scalar Iq = Scalar(4.63);   ///< gyroscopic coefficient I_q (= I_y) [kg m^2], eq. (6)
-  Scalar Ir = Scalar(4.63);   ///< gyroscopic coefficient I_r (= I_z) [kg m^2], eq. (6)
-  Scalar KQ = Scalar(0.027);  ///< propeller torque coefficient [-], eq. (1), Table 1
-  Scalar KT = Scalar(0.063);  ///< propeller thrust coefficient [-], eq. (1), Table 1
-  Scalar dt1 = Scalar(148);   ///< quadratic translational damping [N s^2/m^2], Table 1
-  Scalar dt2 = Scalar(100);   ///< linear translational damping [N s/m], Table 1
-  Scalar d1 = Scalar(280);    ///< quadratic rotational damping [N m s^2], Table 1
-  Scalar d2 = Scalar(230);    ///< linear rotational damping [N m s], Table 1
-  /// Factor on the velocity-product Coriolis terms, eq. (6): 2 as printed (Fossen's rigid
-  /// body has 1). nu^T C(nu) nu = 0 for any value (docs/equations.md, M-3).
+  Scalar m0 = Scalar(125);
+  Scalar zG = Scalar(0.05);
+  Scalar g = Scalar(9.81);
+  Scalar Ixx = Scalar(4.63);
+  Scalar Iyy = Scalar(4.63);
+  Scalar Izz = Scalar(4.63);
+  Scalar Ip = Scalar(4.63);
+  Scalar Iq = Scalar(4.63);
+  Scalar Ir = Scalar(4.63);
+  Scalar KQ = Scalar(0.027);
+  Scalar KT = Scalar(0.063);
+  Scalar dt1 = Scalar(148);
+  Scalar dt2 = Scalar(100);
+  Scalar d1 = Scalar(280);
+  Scalar d2 = Scalar(230);
   Scalar coriolis_factor = Scalar(2);
-  ReactionTorque reaction_torque = ReactionTorque::kPaperFactor;    ///< eq. (1)-(2), (6)
-  SwayRollCoupling sway_roll_coupling = SwayRollCoupling::kFossen;  ///< eq. (6), (47)
+  ReactionTorque reaction_torque = ReactionTorque::kPaperFactor;
+  SwayRollCoupling sway_roll_coupling = SwayRollCoupling::kFossen;
 
   /// K_Q / K_T, eq. (2).
   Scalar torqueRatio() const { return KQ / KT; }
@@ -84,15 +83,15 @@ struct VehicleParams {
     v.number(UUVTRACK_NVP(p, Iyy), positive("kg m^2", "pitch inertia, Table 1", kMass));
     v.number(UUVTRACK_NVP(p, Izz), positive("kg m^2", "yaw inertia, Table 1", kMass));
     v.number(UUVTRACK_NVP(p, Ip),
-             nonNegative("kg m^2", "gyroscopic coefficient I_p, eq. (6)", kMass));
+             nonNegative("kg m^2", "gyroscopic coefficient I_p (= I_x), eq. (6)", kMass));
     v.number(UUVTRACK_NVP(p, Iq),
-             nonNegative("kg m^2", "gyroscopic coefficient I_q, eq. (6)", kMass));
+             nonNegative("kg m^2", "gyroscopic coefficient I_q (= I_y), eq. (6)", kMass));
     v.number(UUVTRACK_NVP(p, Ir),
-             nonNegative("kg m^2", "gyroscopic coefficient I_r, eq. (6)", kMass));
+             nonNegative("kg m^2", "gyroscopic coefficient I_r (= I_z), eq. (6)", kMass));
     v.number(UUVTRACK_NVP(p, KQ),
-             nonNegative("-", "propeller torque coefficient, eq. (1)", Scalar(1e3)));
+             nonNegative("-", "propeller torque coefficient, eq. (1), Table 1", Scalar(1e3)));
     v.number(UUVTRACK_NVP(p, KT),
-             positive("-", "propeller thrust coefficient, eq. (1)", Scalar(1e3)));
+             positive("-", "propeller thrust coefficient, eq. (1), Table 1", Scalar(1e3)));
     v.number(UUVTRACK_NVP(p, dt1),
              nonNegative("N s^2/m^2", "quadratic translational damping, Table 1", kDamping));
     v.number(UUVTRACK_NVP(p, dt2),
@@ -102,7 +101,9 @@ struct VehicleParams {
     v.number(UUVTRACK_NVP(p, d2),
              nonNegative("N m s", "linear rotational damping, Table 1", kDamping));
     v.number(UUVTRACK_NVP(p, coriolis_factor),
-             nonNegative("-", "factor on the Coriolis velocity products, eq. (6) (2 printed)",
+             nonNegative("-",
+                         "factor on the Coriolis velocity products, eq. (6): 2 as printed, 1 in "
+                         "Fossen's rigid body (nu^T C nu = 0 for any, docs/equations.md M-3)",
                          Scalar(10)));
     v.choice(UUVTRACK_NVP(p, reaction_torque), kReactionTorqueNames,
              "how the propeller reaction torque enters roll, eq. (1)-(2), (6)");

@@ -63,14 +63,13 @@ constexpr const char* navSensorUnit(NavSensor g) {
 /// reads `sigma` (and `sigma_yaw`): its measurement noise R = sigma^2 per component; `rate`
 /// says when a measurement arrives (a simulator draws them at that rate, firmware calls the
 /// update when one came in). rate 0: the vehicle has no such sensor.
+/// Members are documented in describe() (docs/parameters.md).
 template <class Scalar_, NavSensor kGroup>
 struct NavSensorParams {
   using Scalar = Scalar_;
   static constexpr NavSensor kSensor = kGroup;
-  Scalar rate = Scalar(0);   ///< [Hz] measurements per second; 0: not fitted
-  Scalar sigma = Scalar(1);  ///< [group unit] standard deviation of each component
-  /// [rad] standard deviation of psi (attitude only: heading is usually worse than roll and
-  /// pitch, which gravity observes)
+  Scalar rate = Scalar(0);
+  Scalar sigma = Scalar(1);
   Scalar sigma_yaw = Scalar(1);
 
   /// Whether the vehicle has this sensor.
@@ -94,7 +93,10 @@ struct NavSensorParams {
       if (kGroup == NavSensor::kAttitude)
         v.number(
             UUVTRACK_NVP(s, sigma_yaw),
-            positive("rad", "standard deviation of heading psi (noise and filter R)", Scalar(1e3)));
+            positive("rad",
+                     "standard deviation of heading psi (noise and filter R), usually above roll "
+                     "and pitch, which gravity observes",
+                     Scalar(1e3)));
     }
   }
 };
@@ -103,6 +105,7 @@ struct NavSensorParams {
 /// tuning. The defaults are a generic suite (no position sensor, centimetre-level depth,
 /// sub-degree attitude, cm/s velocity, mrad/s rate at the control rate of 10 Hz) and a
 /// process noise for a small ROV; presets/bluerov2_nav.hpp is a suite with sourced figures.
+/// Members are documented in describe() (docs/parameters.md).
 template <class Scalar_>
 struct NavigationFilterParams {
   using Scalar = Scalar_;
@@ -112,17 +115,10 @@ struct NavigationFilterParams {
   NavSensorParams<Scalar, NavSensor::kVelocity> velocity{Scalar(5), Scalar(0.01), Scalar(1)};
   NavSensorParams<Scalar, NavSensor::kAngularRate> angular_rate{Scalar(10), Scalar(0.002),
                                                                 Scalar(1)};
-  /// Standard deviation of the accelerations the model does not know (disturbances, model
-  /// error), per body DoF: the process noise Q, eq. N-3 [m/s^2, rad/s^2].
   Vector6<Scalar> accel_sigma = vec6<Scalar>(0.3, 2.0);
-  /// How fast the disturbance the model does not explain may change: the random walk of
-  /// the bias state b, eq. N-3 [N/sqrt(s), N m/sqrt(s)].
   Vector6<Scalar> disturbance_sigma = vec6<Scalar>(1.0, 0.3);
-  /// Standard deviation of the initial disturbance estimate b(0) = 0 [N, N m].
   Vector6<Scalar> initial_sigma_disturbance = vec6<Scalar>(5.0, 1.0);
-  /// Standard deviation of the initial estimate of eta, P(0) [m, rad].
   Vector6<Scalar> initial_sigma_eta = vec6<Scalar>(0.5, 0.1);
-  /// Standard deviation of the initial estimate of nu, P(0) [m/s, rad/s].
   Vector6<Scalar> initial_sigma_nu = vec6<Scalar>(0.2, 0.2);
 
   /// The standard deviation of state component i (0..11) of group g.
@@ -172,7 +168,8 @@ struct NavigationFilterParams {
   static void describeTuning(Self& p, V& v) {
     v.vector(UUVTRACK_NVP(p, accel_sigma),
              positive("m/s^2, rad/s^2",
-                      "std of the accelerations the model does not know: process noise, N-3",
+                      "std of the accelerations the model does not know (disturbances, model "
+                      "error): process noise Q, N-3",
                       Scalar(1e3)));
     v.vector(UUVTRACK_NVP(p, disturbance_sigma),
              positive("N/sqrt(s), N m/sqrt(s)",

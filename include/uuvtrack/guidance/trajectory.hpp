@@ -24,10 +24,11 @@ struct TrajectoryRange {
 };
 
 /// A constant pose: eta_d = pose, eta_d_dot = eta_d_ddot = 0.
+/// Members are documented in describe() (docs/parameters.md).
 template <class Scalar_>
 struct SetpointParams {
   using Scalar = Scalar_;
-  Vector6<Scalar> pose = Vector6<Scalar>::Zero();  ///< [m, rad]
+  Vector6<Scalar> pose = Vector6<Scalar>::Zero();
 
   template <class Self, class V>
   static void describe(Self& p, V& v) {
@@ -46,11 +47,12 @@ struct SetpointParams {
 
 /// Every component of eta moving at a constant rate: eta_d = start + rate t.
 /// (A straight path at constant speed with constant attitude when the angle rates are 0.)
+/// Members are documented in describe() (docs/parameters.md).
 template <class Scalar_>
 struct StraightLineParams {
   using Scalar = Scalar_;
-  Vector6<Scalar> start = Vector6<Scalar>::Zero();  ///< eta_d(0) [m, rad]
-  Vector6<Scalar> rate = Vector6<Scalar>::Zero();   ///< eta_d_dot [m/s, rad/s]
+  Vector6<Scalar> start = Vector6<Scalar>::Zero();
+  Vector6<Scalar> rate = Vector6<Scalar>::Zero();
 
   template <class Self, class V>
   static void describe(Self& p, V& v) {
@@ -75,20 +77,21 @@ struct StraightLineParams {
 /// Paper values: R = 10 m, omega = 0.025 pi rad/s, z0 = 1 m, climb_rate = 0.25 m/s,
 /// theta = atan(1/pi), psi_rate = 0.025 pi rad/s (the printed signs; the path-consistent
 /// attitude is theta = -atan(1/pi), psi_rate = -0.025 pi, docs/simulator.md).
+/// Members are documented in describe() (docs/parameters.md).
 template <class Scalar_>
 struct HelixParams {
   using Scalar = Scalar_;
-  Scalar radius = Scalar(10);                     ///< R [m]
-  Scalar omega = Scalar(0.07853981633974483);     ///< angular rate around the axis [rad/s]
-  Scalar phase = Scalar(0);                       ///< [rad]
-  Scalar x_c = Scalar(0);                         ///< axis position north [m]
-  Scalar y_c = Scalar(0);                         ///< axis position east [m]
-  Scalar z0 = Scalar(1);                          ///< depth at t = 0 [m]
-  Scalar climb_rate = Scalar(0.25);               ///< dz_d/dt (positive = deeper) [m/s]
-  Scalar phi = Scalar(0);                         ///< constant roll [rad]
-  Scalar theta = Scalar(0.30816907111598496);     ///< constant pitch [rad]
-  Scalar psi0 = Scalar(0);                        ///< heading at t = 0 [rad]
-  Scalar psi_rate = Scalar(0.07853981633974483);  ///< heading rate [rad/s]
+  Scalar radius = Scalar(10);
+  Scalar omega = Scalar(0.07853981633974483);
+  Scalar phase = Scalar(0);
+  Scalar x_c = Scalar(0);
+  Scalar y_c = Scalar(0);
+  Scalar z0 = Scalar(1);
+  Scalar climb_rate = Scalar(0.25);
+  Scalar phi = Scalar(0);
+  Scalar theta = Scalar(0.30816907111598496);
+  Scalar psi0 = Scalar(0);
+  Scalar psi_rate = Scalar(0.07853981633974483);
 
   template <class Self, class V>
   static void describe(Self& p, V& v) {
@@ -139,17 +142,18 @@ inline constexpr EnumTable<SineHeading, 2> kSineHeadingNames = {{
 ///   x_d = x0 + speed t,  y_d = y0 + A sin(omega t),  z_d = z0,  phi_d = theta_d = 0,
 ///   psi_d per SineHeading.
 /// Paper values: speed = 0.25 m/s, A = 10 m, omega = 0.025 pi rad/s, z0 = 0, psi_d = cos(omega t).
+/// Members are documented in describe() (docs/parameters.md).
 template <class Scalar_>
 struct PlanarSineParams {
   using Scalar = Scalar_;
-  Scalar speed = Scalar(0.25);                 ///< along-x speed [m/s] (> 0 for kTangent)
-  Scalar amplitude = Scalar(10);               ///< A [m]
-  Scalar omega = Scalar(0.07853981633974483);  ///< [rad/s]
-  Scalar x0 = Scalar(0);                       ///< [m]
-  Scalar y0 = Scalar(0);                       ///< [m]
-  Scalar z0 = Scalar(0);                       ///< [m]
+  Scalar speed = Scalar(0.25);
+  Scalar amplitude = Scalar(10);
+  Scalar omega = Scalar(0.07853981633974483);
+  Scalar x0 = Scalar(0);
+  Scalar y0 = Scalar(0);
+  Scalar z0 = Scalar(0);
   SineHeading heading = SineHeading::kCosine;
-  Scalar psi_amplitude = Scalar(1);  ///< kCosine only [rad]
+  Scalar psi_amplitude = Scalar(1);
 
   template <class Self, class V>
   static void describe(Self& p, V& v) {

@@ -30,20 +30,21 @@ namespace uuvtrack {
 /// Straight legs between up to Capacity poses, flown with speed and acceleration limits.
 /// Angles are interpolated as given (no wrapping): write psi = 3.3 rather than -2.98 to turn
 /// the short way from psi = 3.
+/// Members are documented in describe() (docs/parameters.md).
 template <class Scalar_, int Capacity>
 struct WaypointParams {
   using Scalar = Scalar_;
   static_assert(Capacity >= 2, "a mission needs room for two poses");
   static constexpr int kCapacity = Capacity;
 
-  std::array<Vector6<Scalar>, Capacity> poses{};  ///< p_0 ... p_{count-1} [m, rad]
-  int count = 0;                                  ///< poses given (>= 2)
-  std::array<Scalar, Capacity> leg_speeds{};      ///< speed of leg i [m/s]; 0: `speed`
-  int leg_speed_count = 0;                        ///< 0 or count - 1
-  Scalar speed = Scalar(0.5);                     ///< largest linear speed of a leg [m/s]
-  Scalar acceleration = Scalar(0.05);             ///< largest linear acceleration [m/s^2]
-  Scalar angular_rate = Scalar(0.1);              ///< largest rate of each angle [rad/s]
-  Scalar angular_acceleration = Scalar(0.02);     ///< largest angular acceleration [rad/s^2]
+  std::array<Vector6<Scalar>, Capacity> poses{};
+  int count = 0;  ///< the list's length: poses p_0 ... p_{count-1} are given
+  std::array<Scalar, Capacity> leg_speeds{};
+  int leg_speed_count = 0;  ///< the list's length: leg_speeds[0 .. leg_speed_count-1] are given
+  Scalar speed = Scalar(0.5);
+  Scalar acceleration = Scalar(0.05);
+  Scalar angular_rate = Scalar(0.1);
+  Scalar angular_acceleration = Scalar(0.02);
 
   template <class Self, class V>
   static void describe(Self& p, V& v) {
@@ -53,8 +54,9 @@ struct WaypointParams {
                  magnitude("m, rad", "waypoints: x y z phi theta psi each (at least 2)", kPosition)
                      .list()
                      .require());
-    v.numberList(UUVTRACK_NVP(p, leg_speeds), p.leg_speed_count,
-                 nonNegative("m/s", "speed of each leg (count - 1 of them; 0: `speed`)", kRate));
+    v.numberList(
+        UUVTRACK_NVP(p, leg_speeds), p.leg_speed_count,
+        nonNegative("m/s", "speed of each leg (none, or count - 1 of them; 0: `speed`)", kRate));
     v.number(UUVTRACK_NVP(p, speed), positive("m/s", "largest linear speed of a leg", kRate));
     v.number(UUVTRACK_NVP(p, acceleration),
              positive("m/s^2", "largest linear acceleration", kRate));

@@ -59,19 +59,16 @@ inline constexpr EnumTable<TriggerPolicy, 4> kTriggerPolicyNames = {{
 /// Parameters of the policy, the same for every channel of a gate. The member initializers
 /// are the shipped default (the confirmed rule over 2 samples, with limit events); paper()
 /// is the rule of eq. (39)-(41) as printed.
+/// Members are documented in describe() (docs/parameters.md).
 template <class Scalar_>
 struct TriggerPolicyParams {
   using Scalar = Scalar_;
   TriggerPolicy kind = TriggerPolicy::kConfirmed;
-  Scalar theta = Scalar(1);   ///< dynamic: weight of the static margin [-], > 0
-  Scalar lambda = Scalar(1);  ///< dynamic: decay rate of the internal variable [1/s], > 0
-  Scalar filter_time_constant = Scalar(0.3);  ///< filtered: low-pass time constant [s]
-  /// Every policy: an event also when the candidate sits at the actuator limit and the held
-  /// value is not that candidate (docs/equations.md T-5; not in the paper).
+  Scalar theta = Scalar(1);
+  Scalar lambda = Scalar(1);
+  Scalar filter_time_constant = Scalar(0.3);
   bool event_at_limit = true;
-  Scalar confirm_samples = Scalar(2);  ///< confirmed: samples in a row [-], >= 1
-  /// Every policy: an event also when the held command is max_hold old [s] (0: no limit;
-  /// docs/equations.md T-6; not in the paper).
+  Scalar confirm_samples = Scalar(2);
   Scalar max_hold = Scalar(0);
 
   /// The paper's rule, eq. (39)-(41): static, no limit events.
@@ -102,11 +99,13 @@ struct TriggerPolicyParams {
         UUVTRACK_NVP(p, max_hold),
         nonNegative("s",
                     "also an event when a channel's command has been held this long, as an "
-                    "ESC that stops a motor whose command is not refreshed needs (0: no limit)",
+                    "ESC that stops a motor whose command is not refreshed needs (0: no limit; "
+                    "docs/equations.md T-6, not in the paper)",
                     Scalar(1e4)));
     v.flag(UUVTRACK_NVP(p, event_at_limit),
            "also an event when the candidate reaches the thrust limit and the held value is not "
-           "there (the relative threshold would hold up to sigma tau_max short of it)");
+           "there (the relative threshold would hold up to sigma tau_max short of it; "
+           "docs/equations.md T-5, not in the paper)");
   }
 };
 
