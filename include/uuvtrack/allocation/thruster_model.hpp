@@ -63,7 +63,7 @@ struct ThrusterModelParams {
              magnitude("-", "command of zero thrust c_0 (e.g. 1500 us)", Scalar(1e6)));
     v.number(
         UUVTRACK_NVP(p, dead_band),
-        nonNegative("-", "half width of the zero-thrust band |c - c_0| <= dead_band", Scalar(1e6)));
+        nonNegative("-", "half width of the zero-thrust band around neutral c_0", Scalar(1e6)));
     v.number(UUVTRACK_NVP(p, forward_limit), positive("N", "largest forward thrust", kForce));
     v.number(UUVTRACK_NVP(p, reverse_limit),
              positive("N", "largest reverse thrust (magnitude)", kForce));

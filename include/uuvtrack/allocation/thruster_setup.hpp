@@ -147,8 +147,8 @@ struct ThrusterSetup {
     if (s.trigger == ThrusterTrigger::kPerThruster || kVisitsOptional<V>) {
       v.number(UUVTRACK_NVP(s, sigma),
                halfOpen("-",
-                        "per-thruster relative trigger threshold: an event when "
-                        "|u_i - u_held,i| >= sigma |u_i| + xi, eq. (39) on each thrust",
+                        "per-thruster relative trigger threshold: an event when u_i is at least "
+                        "sigma abs(u_i) + xi from the held thrust, eq. (39) on each thrust",
                         Scalar(0), Scalar(1), true));
       v.number(UUVTRACK_NVP(s, xi),
                nonNegative("N", "per-thruster absolute trigger threshold, eq. (39) on each thrust",

@@ -139,8 +139,8 @@ struct GeneralVehicleParams {
     v.section(UUVTRACK_NVP(p, linear_damping_coupling),
               "off-diagonal (or extra) linear damping added to the diagonal (full D_lin)");
     v.vector(UUVTRACK_NVP(p, quadratic_damping),
-             nonNegative("N s^2/m^2, N m s^2", "quadratic damping diagonal: D_quad |nu| per axis",
-                         kDamping));
+             nonNegative("N s^2/m^2, N m s^2",
+                         "quadratic damping diagonal: D_quad abs(nu) per axis", kDamping));
     v.choice(UUVTRACK_NVP(p, coriolis_form), kCoriolisFormNames,
              "parametrisation of C(nu), Fossen 2011 sec. 3.3.1 and 6.3.1");
   }

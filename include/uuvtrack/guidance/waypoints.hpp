@@ -54,9 +54,8 @@ struct WaypointParams {
                  magnitude("m, rad", "waypoints: x y z phi theta psi each (at least 2)", kPosition)
                      .list()
                      .require());
-    v.numberList(
-        UUVTRACK_NVP(p, leg_speeds), p.leg_speed_count,
-        nonNegative("m/s", "speed of each leg (none, or count - 1 of them; 0: `speed`)", kRate));
+    v.numberList(UUVTRACK_NVP(p, leg_speeds), p.leg_speed_count,
+                 nonNegative("m/s", "speed of each leg (none, or one per leg; 0: `speed`)", kRate));
     v.number(UUVTRACK_NVP(p, speed), positive("m/s", "largest linear speed of a leg", kRate));
     v.number(UUVTRACK_NVP(p, acceleration),
              positive("m/s^2", "largest linear acceleration", kRate));
