@@ -170,8 +170,9 @@ class Allocator {
   /// The force the thrusts u give with the thrusters' health, B diag(health) u, plus the
   /// stuck thrusters' B u_stuck [N, N m].
   Vec6 force(const VecN& u) const {
-    const Vec6 f = B_ * health_.cwiseProduct(u);
-    return stuck_any_ ? Vec6(f + stuckForce()) : f;
+    Vec6 f = B_ * health_.cwiseProduct(u);
+    if (stuck_any_) withStuck(f);
+    return f;
   }
   /// 1 / (|A|_F |A^-1|_F) of A = B_a W^-1 B_a^T: at most the ratio of its smallest to its
   /// largest eigenvalue and at least a sixth of it (0 when A is singular). Its square root
@@ -221,7 +222,8 @@ class Allocator {
   /// redistribution code (firmware that fixes the method at compile time links only this).
   Result allocateScaled(const Vec6& tau, bool scale = true) const {
     Result r;
-    const VecN u0 = P_ * (stuck_any_ ? Vec6(tau - stuckForce()) : tau);
+    VecN u0 = P_ * tau;
+    if (stuck_any_) withoutStuck(u0);
     r.saturated = !withinLimits(u0);
     if (!r.saturated || !scale) {
       r.u = u0;
@@ -242,7 +244,8 @@ class Allocator {
     if (!r.saturated || method != SaturationMethod::kRedistribute) return r;
 
     // Redistributed pseudo-inverse (force() below includes the stuck thrusters' force).
-    const VecN u0 = P_ * (stuck_any_ ? Vec6(tau - stuckForce()) : tau);  // as in allocateScaled()
+    VecN u0 = P_ * tau;  // as in allocateScaled()
+    if (stuck_any_) withoutStuck(u0);
     std::array<bool, N> fixed{};
     VecN u = u0;
     int rounds = 0;
@@ -297,9 +300,15 @@ class Allocator {
     stuck_(i) = thrust;
     stuck_any_ = !stuck_.isZero(Scalar(0));
   }
-  /// B u_stuck, formed where it is used (an allocator is kept small: it sits in the
-  /// validation's stack frame; only a vehicle with a stuck thruster pays the product).
-  Vec6 stuckForce() const { return B_ * stuck_; }
+  // The stuck thrusters' share, out of line: only a vehicle with a stuck thruster runs it,
+  // and its temporaries stay off the step's stack frame (firmware stack budget).
+  /// f += B u_stuck.
+  UUVTRACK_NOINLINE void withStuck(Vec6& f) const { f += B_ * stuck_; }
+  /// u0 = P tau becomes P (tau - B u_stuck).
+  UUVTRACK_NOINLINE void withoutStuck(VecN& u0) const {
+    const Vec6 stuck_force = B_ * stuck_;
+    u0 -= P_ * stuck_force;
+  }
 
   /// P = Winv B_a^T (B_a Winv B_a^T + lambda I)^-1, lambda = rel * trace / 6 (rel = 0:
   /// exact), the passive rows of B zeroed and their diagonal entries padded (file comment).
