@@ -1,102 +1,28 @@
-// The 8-thruster firmware example (examples/firmware/src/heavy_controller.hpp, heavy_helix.hpp)
+// The 8-thruster firmware example (examples/firmware/src/heavy_controller.hpp, thruster_image.hpp)
 // runs the controller of scenarios/bluerov2_helix.yaml: its configuration, initial state,
 // disturbance and reference are the file's, read with the simulator's scenario reader. Each
 // number is compared in float, the firmware's scalar: float(file value) == firmware value.
 #include <catch2/catch.hpp>
 
-#include <cmath>
 #include <filesystem>
 
 #include "config/scenario.hpp"
+#include "firmware_image_checks.hpp"
 #include "heavy_controller.hpp"
-#include "heavy_helix.hpp"
 
 using namespace uuvtrack;
 using namespace uuvtrack::sim;
 
-namespace {
-
-const std::filesystem::path kRoot = UUVTRACK_SOURCE_DIR;
-
-/// The six entries of a double vector of the file, each rounded to float, against the
-/// firmware's float vector: equal bit for bit.
-void checkSame(const char* what, const Vector6<double>& file, const Vector6<float>& fw) {
-  INFO(what << ": file " << file.transpose() << ", firmware " << fw.transpose());
-  CHECK(file.cast<float>() == fw);
-}
-
-}  // namespace
-
 TEST_CASE("Firmware thrusters: the configuration is scenarios/bluerov2_helix.yaml's",
           "[sim][firmware]") {
-  const Scenario sc = loadScenario((kRoot / "scenarios/bluerov2_helix.yaml").string());
-  REQUIRE(sc.has_thrusters);
-  const ControllerParams<double>& file = sc.controller(ControllerKind::kEdlismc);
-  const fw::heavy::Config c = fw::heavy::defaultConfig();
-  const ControllerParams<float>& p = c.controller;
-
-  CHECK(static_cast<float>(file.period) == p.period);
-  CHECK(static_cast<float>(file.tau_max) == p.tau_max);
-  CHECK(static_cast<float>(file.cos_theta_min) == p.cos_theta_min);
-  checkSame("location.alpha1", file.ismc.location.alpha1, p.ismc.location.alpha1);
-  checkSame("location.alpha2", file.ismc.location.alpha2, p.ismc.location.alpha2);
-  checkSame("location.eps", file.ismc.location.eps, p.ismc.location.eps);
-  checkSame("speed.alpha1", file.ismc.speed.alpha1, p.ismc.speed.alpha1);
-  checkSame("speed.alpha2", file.ismc.speed.alpha2, p.ismc.speed.alpha2);
-  checkSame("speed.eps", file.ismc.speed.eps, p.ismc.speed.eps);
-  CHECK(file.ismc.compensate_reaction_torque == p.ismc.compensate_reaction_torque);
-  CHECK(file.ismc.nu_d_dot == p.ismc.nu_d_dot);
-  CHECK(file.ismc.coupling == p.ismc.coupling);
-  CHECK(file.ismc.anti_windup == p.ismc.anti_windup);
-  // The trigger: the per-thruster gate reads min_interval and the policy (the per-DoF sigma
-  // and xi are not used with trigger: per_thruster).
-  CHECK(static_cast<float>(file.trigger.min_interval) == p.trigger.min_interval);
-  CHECK(file.trigger.policy.kind == TriggerPolicy::kFiltered);
-  CHECK(file.trigger.policy.kind == p.trigger.policy.kind);
-  CHECK(static_cast<float>(file.trigger.policy.filter_time_constant) ==
-        p.trigger.policy.filter_time_constant);
-  CHECK(static_cast<float>(file.trigger.policy.theta) == p.trigger.policy.theta);
-  CHECK(static_cast<float>(file.trigger.policy.lambda) == p.trigger.policy.lambda);
-  // The thrusters: the vehicle file's thresholds and method.
-  CHECK(sc.thrusters.trigger == c.thrusters.trigger);
-  CHECK(sc.thrusters.allocation == c.thrusters.allocation);
-  CHECK(static_cast<float>(sc.thrusters.sigma) == c.thrusters.sigma);
-  CHECK(static_cast<float>(sc.thrusters.xi) == c.thrusters.xi);
-  CHECK(sc.thrusters[0].model.time_constant == 0.0);  // the firmware plant has no lag
+  const Scenario sc = loadScenario(
+      (std::filesystem::path(UUVTRACK_SOURCE_DIR) / "scenarios/bluerov2_helix.yaml").string());
+  fw_checks::checkConfig(sc, fw::heavy::defaultConfig());
 }
 
 TEST_CASE("Firmware thrusters: initial state, disturbance and helix are the scenario's",
           "[sim][firmware]") {
-  const Scenario sc = loadScenario((kRoot / "scenarios/bluerov2_helix.yaml").string());
-  fw::heavy::Vec6 eta, nu;
-  fw::heavy::initialState(eta, nu);
-  checkSame("eta0", sc.eta0, eta);
-  checkSame("nu0", sc.nu0, nu);
-  CHECK(static_cast<float>(sc.control_period) == fw::heavy::kPeriod);
-  CHECK(sc.samples == fw::heavy::kSteps);
-  CHECK(sc.current.type == CurrentKind::kNone);  // no current (the firmware plant has none)
-  CHECK(!sc.has_sensors);                        // exact measurements
-  REQUIRE(sc.trajectory.type == TrajectoryType::kHelix);
-  // Sampled over the run: the firmware's float disturbance and reference against the file's
-  // double ones, to float rounding of the arguments (t up to 100 s).
-  double max_d = 0, max_ref = 0;
-  for (int k = 0; k <= fw::heavy::kSteps; k += 7) {
-    const float t = static_cast<float>(k) * fw::heavy::kPeriod;
-    const Vector6<double> d_file = sc.disturbance.evaluate(static_cast<double>(t));
-    const Vector6<double> d_fw = fw::heavy::disturbance(t).cast<double>();
-    max_d = std::max(max_d, (d_file - d_fw).cwiseAbs().maxCoeff());
-    const Reference<double> r_file = sc.trajectory.evaluate(static_cast<double>(t));
-    const Reference<float> r_fw = fw::heavy::reference(t);
-    max_ref = std::max(max_ref, (r_file.eta_d - r_fw.eta_d.cast<double>()).cwiseAbs().maxCoeff());
-    max_ref =
-        std::max(max_ref, (r_file.eta_d_dot - r_fw.eta_d_dot.cast<double>()).cwiseAbs().maxCoeff());
-    max_ref = std::max(max_ref,
-                       (r_file.eta_d_ddot - r_fw.eta_d_ddot.cast<double>()).cwiseAbs().maxCoeff());
-  }
-  INFO("max |d_file - d_fw| = " << max_d << ", max |ref_file - ref_fw| = " << max_ref);
-  // Bound: float's relative rounding (6e-8) of an argument up to 60 rad, times an amplitude
-  // up to 5 N, is 2e-5 N; positions up to 14 m and the helix's phase up to 8 rad give a few
-  // 1e-6 m. 1e-4 leaves a factor 5 over the larger.
-  CHECK(max_d <= 1e-4);
-  CHECK(max_ref <= 1e-4);
+  const Scenario sc = loadScenario(
+      (std::filesystem::path(UUVTRACK_SOURCE_DIR) / "scenarios/bluerov2_helix.yaml").string());
+  fw_checks::checkMission<fw::heavy::Vehicle>(sc);
 }

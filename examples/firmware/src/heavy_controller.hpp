@@ -28,47 +28,28 @@
 // model is the Heavy preset, the numbers of vehicles/bluerov2_heavy.yaml
 // (tests/sim/test_vehicle_files.cpp). The images carry no scenario reader, so the numbers are
 // written out here; tests/sim/test_firmware_scenario.cpp reads the file with the simulator's reader
-// and checks that each of them, and the initial state, disturbance and helix of heavy_helix.hpp,
+// and checks that each of them, and the initial state, disturbance and helix of the image,
 // are the file's (a change to one side fails it).
 //
-// The construction and validation code is in heavy_setup.cpp, compiled with -Os (it runs
-// once, before the loop: size matters, speed does not); the step path (update()) is
-// instantiated where it is called, in -O2 translation units.
-#include "static_instance.hpp"
-#include "uuvtrack/allocation/thruster_setup.hpp"
-#include "uuvtrack/control/actuation.hpp"
-#include "uuvtrack/control/controller_params.hpp"
-#include "uuvtrack/control/thruster_controller.hpp"
+// The skeleton (types, construction, helix, plant, program) is thruster_image.hpp's, with
+// N = 8; this file is the vehicle: its configuration (heavy_setup.cpp, -Os, with the
+// validation and the instantiations of the skeleton's one-time code) and its disturbance.
+#include "thruster_image.hpp"
 #include "uuvtrack/core/describe.hpp"
-#include "uuvtrack/dynamics/general_model.hpp"
-#include "uuvtrack/dynamics/general_params.hpp"
 #include "uuvtrack/dynamics/presets/bluerov2_heavy.hpp"
 
 namespace fw {
 namespace heavy {
 
-constexpr int kThrusters = 8;
-constexpr int kCurvePoints = 14;
-using Setup = uuvtrack::ThrusterSetup<float, kThrusters, kCurvePoints>;
-// The image's controller: the ISMC law on the general model in front of the eight
-// thrusters (Controller<ThrusterIsmc, ThrusterOutput>); the trigger mode and the saturation
-// method are the setup's, chosen at run time. The gates compile the file's trigger rule
-// (filtered) and no other: validateTunable() refuses any other policy.
-using Law = uuvtrack::ThrusterIsmc<float, kThrusters>;
-constexpr uuvtrack::TriggerRuleSet kRules =
-    uuvtrack::kTriggerRules<uuvtrack::TriggerPolicy::kFiltered>;
-using Controller = uuvtrack::ThrusterController<Law, kThrusters, kCurvePoints, kRules>;
-using Model = uuvtrack::GeneralModel<float>;
-using Actuation = uuvtrack::AllocatedActuation<float, kThrusters>;
-using VecN = Controller::Command;
-
-/// Everything the controller is built from: the gains, the controller's model of the
-/// vehicle, the thrusters.
-struct Config {
-  uuvtrack::ControllerParams<float> controller;
-  uuvtrack::GeneralVehicleParams<float> vehicle;
-  Setup thrusters;
-};
+using image::Model;
+using image::Scalar;
+using image::Vec6;
+using Image = image::Thrusters<8>;
+constexpr int kThrusters = Image::kThrusters;
+using Setup = Image::Setup;
+using Controller = Image::Controller;
+using VecN = Image::VecN;
+using Config = Image::Config;
 
 /// The configuration of scenarios/bluerov2_helix.yaml (the numbers of the file comment).
 Config defaultConfig();
@@ -89,10 +70,18 @@ uuvtrack::ValidationResult validateTunable(const Config& c);
 /// "thrusters.sigma").
 uuvtrack::ValidationResult validate(const Config& c);
 
-/// Builds the controller of a validated configuration in `slot` (placement new, no heap).
-/// event_triggered: the per-thruster gate (EDLISMC), otherwise every thruster gets its
-/// command at every sample (DLISMC).
-Controller& build(StaticInstance<Controller>& slot, const Config& c, bool event_triggered);
+/// The vehicle of the skeleton: eight thrusters, the configuration above, and the
+/// disturbance amplitudes of bluerov2_helix.yaml (about 5 % of the Heavy's force):
+/// tau_d(t) = [5 sin 0.6t, 4.5 sin 0.5t, 4 sin 0.4t, 1 sin 0.45t, 0.5 sin 0.3t, 1.5 sin 0.1t].
+struct Vehicle : Image {
+  static constexpr Config (*defaultConfig)() = heavy::defaultConfig;
+  static constexpr Scalar kDisturbance[6] = {5.0f, 4.5f, 4.0f, 1.0f, 0.5f, 1.5f};
+};
+
+/// image::build() for eight thrusters (instantiated in heavy_setup.cpp).
+inline Controller& build(StaticInstance<Controller>& slot, const Config& c, bool event_triggered) {
+  return image::build<kThrusters>(slot, c, event_triggered);
+}
 
 }  // namespace heavy
 }  // namespace fw

@@ -9,11 +9,13 @@
 namespace fw {
 namespace heavy {
 
-/// One control period (law, allocation, per-thruster gate): controller.update(). Out of
-/// line, so that its instructions and its stack use are its own.
-const VecN& controllerStep(Controller& controller, float t, const uuvtrack::Vector6<float>& eta,
-                           const uuvtrack::Vector6<float>& nu,
-                           const uuvtrack::Reference<float>& ref);
+/// One control period (law, allocation, per-thruster gate): image::controllerStep() for
+/// eight thrusters (heavy_step.cpp). Out of line, so that its instructions and its stack use
+/// are its own.
+inline const VecN& controllerStep(Controller& controller, float t, const Vec6& eta, const Vec6& nu,
+                                  const uuvtrack::Reference<float>& ref) {
+  return image::controllerStep<kThrusters>(controller, t, eta, nu, ref);
+}
 
 /// The navigation filter of the nav image (main_nav.cpp): the constant-gain observer on the
 /// controller's model.

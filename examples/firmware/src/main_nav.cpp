@@ -23,12 +23,12 @@
 #include <cmath>
 
 #include "heavy_controller.hpp"
-#include "heavy_helix.hpp"
 #include "heavy_step.hpp"
 #include "platform.h"
 #include "run_report.hpp"
 #include "static_instance.hpp"
 #include "thruster_report.hpp"
+#include "thruster_run.hpp"
 #include "trace.h"
 #include "uuvtrack/estimation/presets/bluerov2_nav.hpp"
 #include "uuvtrack/estimation/presets/bluerov2_nav_gain.hpp"
@@ -46,7 +46,7 @@ using fw::heavy::VecN;
 fw::StaticInstance<fw::heavy::Config> g_config;
 fw::StaticInstance<Controller> g_edlismc;
 fw::StaticInstance<Controller> g_dlismc;
-fw::StaticInstance<fw::heavy::Plant> g_plant;
+fw::StaticInstance<fw::image::Plant<fw::heavy::Vehicle>> g_plant;
 fw::StaticInstance<fw::heavy::Model> g_model;  // the observer's model (the controller's copy)
 fw::StaticInstance<Observer> g_observer;
 uuvtrack::NavMeasurement<fw::heavy::Scalar> g_z;  // the sensors' values of one sample
@@ -120,10 +120,10 @@ struct RunResult {
 // 100 s of the helix with `controller`. Prints the trace and summary.
 __attribute__((noinline)) void run(fw_line& line, char tag, Controller& controller,
                                    RunResult& result) {
-  const fw::heavy::Plant& plant = g_plant.get();
+  const fw::image::Plant<fw::heavy::Vehicle>& plant = g_plant.get();
 
   Vec6 eta, nu;
-  fw::heavy::initialState(eta, nu);
+  fw::image::initialState(eta, nu);
   Observer& observer = g_observer.get();
   observer.reset(eta, nu);  // the start is known (as in the nav scenarios, to 0.1 m)
   Noise noise;
@@ -132,14 +132,14 @@ __attribute__((noinline)) void run(fw_line& line, char tag, Controller& controll
   fw::ErrorStats errors;
   std::uint32_t saturated = 0, dof_saturated = 0;
 
-  for (int k = 0; k <= fw::heavy::kSteps; ++k) {
-    const Scalar t = Scalar(k) * fw::heavy::kPeriod;
-    if (k % fw::heavy::kTraceEvery == 0)
+  for (int k = 0; k <= fw::image::kSteps; ++k) {
+    const Scalar t = Scalar(k) * fw::image::kPeriod;
+    if (k % fw::image::kTraceEvery == 0)
       fw::traceLine(line, tag, t, eta, controller.outputStatus().commands);
-    if (k == fw::heavy::kSteps) break;
+    if (k == fw::image::kSteps) break;
 
-    const uuvtrack::Reference<Scalar> ref = fw::heavy::reference(t);
-    fw::addError(errors, uuvtrack::poseError(eta, ref.eta_d), k >= fw::heavy::kSteps / 2);
+    const uuvtrack::Reference<Scalar> ref = fw::image::reference(t);
+    fw::addError(errors, uuvtrack::poseError(eta, ref.eta_d), k >= fw::image::kSteps / 2);
 
     // The filter, then the controller on the estimate: each counted at every sample, the
     // stack of each measured once (at the second sample, which takes the full path).
@@ -148,26 +148,20 @@ __attribute__((noinline)) void run(fw_line& line, char tag, Controller& controll
     fw::StepMeter meter;
     meter.start(k == 1);
     const Observer::Vec12& x =
-        filterStep(observer, tau_held, z, k == 0 ? Scalar(0) : fw::heavy::kPeriod);
+        filterStep(observer, tau_held, z, k == 0 ? Scalar(0) : fw::image::kPeriod);
     meter.stop(result.filter, result.filter_stack);
     const Vec6 eta_hat = x.head<6>(), nu_hat = x.segment<6>(6);
-    if (k >= fw::heavy::kSteps / 2) nav.add(x, eta, nu);
+    if (k >= fw::image::kSteps / 2) nav.add(x, eta, nu);
     meter.start(k == 1);
     const VecN u = controllerStep(controller, t, eta_hat, nu_hat, ref);
     meter.stop(result.step, result.step_stack);
     result.nav_step.add(result.filter.last + result.step.last);
     tau_held = controller.outputStatus().tau_sent;
-    for (bool s : controller.outputStatus().saturated) saturated += s ? 1u : 0u;
-    for (bool s : controller.status().saturated) dof_saturated += s ? 1u : 0u;
-
-    // The plant over [t_k, t_k+1) with u held.
-    std::uint32_t unused = 0;
-    meter.start(false);
-    plant.step(t, u, eta, nu);
-    meter.stop(result.plant, unused);
+    fw::image::countSaturated(controller, saturated, dof_saturated);
+    fw::image::plantPeriod(meter, plant, t, u, eta, nu, result.plant);
   }
 
-  fw::printThrusterSummary(line, tag, errors, controller, fw::heavy::kSteps, saturated,
+  fw::printThrusterSummary(line, tag, errors, controller, fw::image::kSteps, saturated,
                            dof_saturated);
   using std::sqrt;
   const Scalar n3 = Scalar(3 * (nav.n > 0 ? nav.n : 1));

@@ -15,57 +15,35 @@
 // and thrust_limit). The controller's model is the preset bluerov2Std()
 // (uuvtrack/dynamics/presets/bluerov2.hpp). tests/sim/test_bluerov2_std.cpp reads the file
 // with the simulator's reader and checks each number, and the initial state, disturbance and
-// helix of std6_helix.hpp, against it.
+// helix of the image, against it.
 //
-// Construction is in std6_setup.cpp (-Os, runs once); the step path (update()) is
-// instantiated where it is called, in the -O2 unit std6_step.cpp.
-#include "static_instance.hpp"
-#include "uuvtrack/allocation/thruster_setup.hpp"
-#include "uuvtrack/control/actuation.hpp"
-#include "uuvtrack/control/controller_params.hpp"
-#include "uuvtrack/control/thruster_controller.hpp"
-#include "uuvtrack/dynamics/general_model.hpp"
-#include "uuvtrack/dynamics/general_params.hpp"
+// The skeleton (types, construction, helix, plant, program) is thruster_image.hpp's, with
+// N = 6; this file is the vehicle: its configuration (std6_setup.cpp, -Os, with the
+// instantiations of the skeleton's one-time code) and its disturbance.
+#include "thruster_image.hpp"
 #include "uuvtrack/dynamics/presets/bluerov2.hpp"
-#include "uuvtrack/guidance/reference.hpp"
 
 namespace fw {
 namespace std6 {
 
-constexpr int kThrusters = 6;
-constexpr int kCurvePoints = 14;
-using Setup = uuvtrack::ThrusterSetup<float, kThrusters, kCurvePoints>;
-using Law = uuvtrack::ThrusterIsmc<float, kThrusters>;
-// The gates compile the file's trigger rule (filtered) and no other.
-constexpr uuvtrack::TriggerRuleSet kRules =
-    uuvtrack::kTriggerRules<uuvtrack::TriggerPolicy::kFiltered>;
-using Controller = uuvtrack::ThrusterController<Law, kThrusters, kCurvePoints, kRules>;
-using Model = uuvtrack::GeneralModel<float>;
-using Actuation = uuvtrack::AllocatedActuation<float, kThrusters>;
-using VecN = Controller::Command;
-
-/// Everything the controller is built from: the gains, the controller's model of the
-/// vehicle, the thrusters.
-struct Config {
-  uuvtrack::ControllerParams<float> controller;
-  uuvtrack::GeneralVehicleParams<float> vehicle;
-  Setup thrusters;
-};
+using image::Scalar;
+using image::Vec6;
+using Image = image::Thrusters<6>;
+constexpr int kThrusters = Image::kThrusters;
+using Config = Image::Config;
 
 /// The configuration of scenarios/bluerov2_std_helix.yaml (the numbers of the file comment).
 /// A compile-time preset, validated in full by the host test, not in the image.
 Config defaultConfig();
 
-/// Builds the controller of a validated configuration in `slot` (placement new, no heap;
-/// the model and the allocation in static storage). event_triggered: the per-thruster gate
-/// (EDLISMC), otherwise every thruster gets its command at every sample (DLISMC).
-Controller& build(StaticInstance<Controller>& slot, const Config& c, bool event_triggered);
-
-/// One control period (law, allocation, per-thruster gate): controller.update(). Out of
-/// line (std6_step.cpp, -O2), so that its instructions and its stack use are its own.
-const VecN& controllerStep(Controller& controller, float t, const uuvtrack::Vector6<float>& eta,
-                           const uuvtrack::Vector6<float>& nu,
-                           const uuvtrack::Reference<float>& ref);
+/// The vehicle of the skeleton: six thrusters, the configuration above, and the disturbance
+/// amplitudes of bluerov2_std_helix.yaml (the Heavy scenario's, except 0.25 N m in the passive
+/// pitch): tau_d(t) = [5 sin 0.6t, 4.5 sin 0.5t, 4 sin 0.4t, 1 sin 0.45t, 0.25 sin 0.3t,
+/// 1.5 sin 0.1t].
+struct Vehicle : Image {
+  static constexpr Config (*defaultConfig)() = std6::defaultConfig;
+  static constexpr Scalar kDisturbance[6] = {5.0f, 4.5f, 4.0f, 1.0f, 0.25f, 1.5f};
+};
 
 }  // namespace std6
 }  // namespace fw

@@ -1,15 +1,15 @@
-// The budgeted step of the standard BlueROV2 image (std6_controller.hpp), -O2, first on the
-// link line so that its copies of the library's step code are the ones linked.
+// The budgeted step of the standard BlueROV2 image (thruster_image_step.hpp for six
+// thrusters), -O2, first on the link line so that its copies of the library's step code are
+// the ones linked.
 #include "std6_controller.hpp"
+#include "thruster_image_step.hpp"
 
 namespace fw {
-namespace std6 {
+namespace image {
 
-const VecN& controllerStep(Controller& controller, float t, const uuvtrack::Vector6<float>& eta,
-                           const uuvtrack::Vector6<float>& nu,
-                           const uuvtrack::Reference<float>& ref) {
-  return controller.update(t, eta, nu, ref);
-}
+template const Thrusters<6>::VecN& controllerStep<6>(Thrusters<6>::Controller& controller, float t,
+                                                     const Vec6& eta, const Vec6& nu,
+                                                     const uuvtrack::Reference<float>& ref);
 
-}  // namespace std6
+}  // namespace image
 }  // namespace fw
