@@ -402,9 +402,10 @@ std::string unusableOutput(const std::string& out, const std::string& journal) {
 /// factor: its worst channel, and the share of the log-uniform draws above that factor (runs
 /// expected to lose the channel, whatever the trigger does).
 void printRejectionWarnings(const Scenario& sc, const MonteCarloConfig& c) {
+  const std::vector<DisturbanceRejection> all = disturbanceRejection(sc);
   for (ControllerKind kind : c.controllers) {
-    const DisturbanceRejection* worst = nullptr;
-    for (const DisturbanceRejection& r : disturbanceRejection(sc))
+    const DisturbanceRejection* worst = nullptr;  // into `all`, which outlives the loop
+    for (const DisturbanceRejection& r : all)
       if (r.kind == kind && (worst == nullptr || r.factor() < worst->factor())) worst = &r;
     if (worst == nullptr || worst->factor() >= c.disturbance_max) continue;
     const double lo = std::max(worst->factor(), c.disturbance_min);

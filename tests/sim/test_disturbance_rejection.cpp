@@ -42,7 +42,7 @@ TEST_CASE("disturbance rejection: the two loops' sliding authorities from gains 
   const double M_rr =
       sc.general_controller_model.Iz + sc.general_controller_model.added_mass.matrix()(5, 5);
   CHECK(M_rr == Approx(0.28).epsilon(1e-12));
-  const DisturbanceRejection& r = find(disturbanceRejection(sc), ControllerKind::kDlismc, kYaw);
+  const DisturbanceRejection r = find(disturbanceRejection(sc), ControllerKind::kDlismc, kYaw);
   const double a_s = M_rr * p.ismc.speed.eps(kYaw) / p.ismc.speed.alpha1(kYaw);
   const double k_s = M_rr * p.ismc.speed.alpha2(kYaw) / p.ismc.speed.alpha1(kYaw);
   const double a_l = p.ismc.location.eps(kYaw) / p.ismc.location.alpha1(kYaw);
